@@ -148,7 +148,7 @@ int bench_render(const BenchOptions& o) {
       view.set_mesh(read, scene);
       view.set_scene(scene, m, m, true);
       window->Render();
-      write_png(window, dir + "/meshlit-bench-render.png");
+      write_image(window, dir + "/meshlit-bench-render.png");
       add(tag + " gouraud meshlit file to PNG", ms(t0));
     }
     {
@@ -160,7 +160,7 @@ int bench_render(const BenchOptions& o) {
       window->AddRenderer(renderer);
       StockPipeline stock(renderer, ply, Shading::gouraud);
       window->Render();
-      write_png(window, dir + "/meshlit-bench-render-stock.png");
+      write_image(window, dir + "/meshlit-bench-render-stock.png");
       add(tag + " gouraud stock file to PNG", ms(t0));
     }
     std::remove(ply.c_str());

@@ -150,6 +150,20 @@ MainWindow::MainWindow(QWidget* parent)
     }
   });
   viewm->addSeparator();
+  QMenu* standard = viewm->addMenu("&Standard view");
+  for (int v = 0; v <= int(Camera::View::iso); ++v) {
+    QString name = to_string(Camera::View(v));
+    name[0] = name[0].toUpper();
+    QAction* a = standard->addAction(name, this, [this, v] { set_view(Camera::View(v)); });
+    a->setShortcut(QKeySequence(QString("Alt+%1").arg(v + 1)));
+  }
+  QMenu* upm = viewm->addMenu("&Up axis");
+  const std::pair<const char*, glm::dvec3> axes[] = {{"+X", {1, 0, 0}}, {"-X", {-1, 0, 0}},
+                                                     {"+Y", {0, 1, 0}}, {"-Y", {0, -1, 0}},
+                                                     {"+Z", {0, 0, 1}}, {"-Z", {0, 0, -1}}};
+  for (const auto& [name, axis] : axes)
+    upm->addAction(name, this, [this, axis = axis] { set_up_axis(axis); });
+  viewm->addSeparator();
   auto key = [this, viewm](const char* name, const char* k, std::function<void()> f) {
     QAction* a = viewm->addAction(name);
     a->setShortcut(QKeySequence(k));
@@ -198,7 +212,13 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
       if (fs::exists(mtl)) from_file = read_mtl_file(mtl);
     }
     scene.material = layered(from_file, scene.material);
-    view_->set_mesh(*mesh, scene);  // throws before anything is replaced
+    apply_camera_flags(camera_flags_, scene.camera);  // checked in main
+    view_->set_mesh(*mesh, scene);  // these throw before anything is replaced
+    {
+      const Material front = resolve(Material{}, scene.material),
+                     back = resolve(front, scene.back_material);
+      view_->set_scene(scene, front, back, true);
+    }
     mesh_ = std::move(mesh);
     overlays_->set_mesh(*mesh_);
     scene_ = scene;
@@ -208,7 +228,10 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
     setWindowTitle(QString::fromStdString("meshlit - " + path));
     return {};
   } catch (const InputError& e) {
-    if (mesh_) view_->set_mesh(*mesh_, scene_);  // keep the mesh it had
+    if (mesh_) {  // keep the mesh and scene it had
+      view_->set_mesh(*mesh_, scene_);
+      apply();
+    }
     if (!quiet) QMessageBox::warning(this, "meshlit", QString::fromStdString(e.what()));
     return e.what();
   }
@@ -218,8 +241,29 @@ void MainWindow::apply() {
   if (!mesh_) return;
   const Material front = resolve(Material{}, scene_.material),
                  back = resolve(front, scene_.back_material);
-  view_->set_scene(scene_, front, back, true);
+  try {
+    view_->set_scene(scene_, front, back, true);
+  } catch (const InputError& e) {  // a camera the edit made impossible: say so, draw on
+    status_->setText(QString::fromStdString(e.what()));
+    return;
+  }
   render();
+}
+
+void MainWindow::set_view(Camera::View view) {
+  Camera& c = scene_.camera;
+  c.view = view;
+  c.position.reset();
+  c.focal_point.reset();
+  c.clipping_range.reset();
+  c.azimuth_degrees = c.elevation_degrees = 0;
+  c.zoom = 1;
+  apply();
+}
+
+void MainWindow::set_up_axis(const glm::dvec3& up) {
+  scene_.camera.view_up = up;
+  set_view(scene_.camera.view);
 }
 
 void MainWindow::flip_shading() {
@@ -339,7 +383,7 @@ bool MainWindow::save_screenshot(const std::string& path, int width, int height)
   render();
   bool ok = true;
   try {
-    write_png(w, path);
+    write_image(w, path);
   } catch (const InputError& e) {
     QMessageBox::warning(this, "meshlit", QString::fromStdString(e.what()));
     ok = false;

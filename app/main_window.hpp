@@ -9,6 +9,7 @@
 #include <QMainWindow>
 
 #include "app/overlays.hpp"
+#include "lighting/camera.hpp"
 #include "lighting/scene.hpp"
 #include "lighting/vtk_scene.hpp"
 #include "meshio/mesh.hpp"
@@ -51,6 +52,12 @@ class MainWindow : public QMainWindow {
   // Flips the shading between the current mode and the last other one (key M), same camera.
   void flip_shading();
   int program_builds() const;
+  // Camera flags from the command line, applied over every scene opened after this.
+  void set_camera_flags(const CameraFlags& flags) { camera_flags_ = flags; }
+  // A standard view of the framing camera (View menu): the scene's explicit position and focal
+  // point, azimuth, elevation and zoom are cleared so that the view is what is seen.
+  void set_view(Camera::View view);
+  void set_up_axis(const glm::dvec3& up);
 
  protected:
   void dragEnterEvent(QDragEnterEvent* e) override;
@@ -71,6 +78,7 @@ class MainWindow : public QMainWindow {
   Shading other_shading_ = Shading::flat;
   QLabel* status_ = nullptr;
   double frame_ms_ = 0, build_ms_ = 0;
+  CameraFlags camera_flags_;
 };
 
 }  // namespace meshlit

@@ -1,8 +1,12 @@
 // meshlit: the desktop mesh-inspection app (Qt 5 Widgets, a real X window).
 //   meshlit [MESH|SCENE]
-//   meshlit --screenshot OUT.png [--size WxH] [MESH|SCENE]   renders the first frame, saves, exits
+//   meshlit --screenshot OUT.png [--size WxH] [camera flags] [MESH|SCENE]   renders the first
+//   frame, saves, exits
 
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <cstdlib>
 #include <string>
 
@@ -11,11 +15,24 @@
 #include <QSurfaceFormat>
 
 #include "app/main_window.hpp"
+#include "lighting/camera.hpp"
 #include "meshio/errors.hpp"
 
 int main(int argc, char** argv) {
   std::string path, screenshot, show;
   int width = 0, height = 0;
+  meshlit::CameraFlags camera_flags;
+  // A number flag: the whole word must be a finite number.
+  auto number = [](const char* flag, const char* text, std::optional<double>& out) {
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !std::isfinite(v) || std::isspace((unsigned char)*text)) {
+      std::fprintf(stderr, "meshlit: %s: expected a number, got '%s'\n", flag, text);
+      return false;
+    }
+    out = v;
+    return true;
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -29,12 +46,26 @@ int main(int argc, char** argv) {
           "face-normals,\n"
           "                         lights, suspects (degenerate faces, Newell/cross over 5 "
           "degrees apart)\n"
+          "  --up AXIS              +X, -X, +Y, -Y, +Z, -Z or x,y,z: the scene's camera.view_up\n"
+          "  --view NAME            front, back, left, right, top, bottom, iso (camera.view)\n"
+          "  --azimuth DEG, --elevation DEG, --zoom F   over camera.azimuth, .elevation, .zoom\n"
+          "The scene format: docs/scene-format.md.\n"
           "Keys: r reset camera, w wireframe, s surface; mouse: trackball camera. Help > Keys "
           "lists them.\n"
           "Exit codes: 0 ok, 2 usage, 3 bad input, 4 rendering failed.\n");
       return meshlit::kExitOk;
     } else if (a == "--screenshot" && i + 1 < argc) {
       screenshot = argv[++i];
+    } else if (a == "--up" && i + 1 < argc) {
+      camera_flags.up = argv[++i];
+    } else if (a == "--view" && i + 1 < argc) {
+      camera_flags.view = argv[++i];
+    } else if (a == "--azimuth" && i + 1 < argc) {
+      if (!number("--azimuth", argv[++i], camera_flags.azimuth)) return meshlit::kExitUsage;
+    } else if (a == "--elevation" && i + 1 < argc) {
+      if (!number("--elevation", argv[++i], camera_flags.elevation)) return meshlit::kExitUsage;
+    } else if (a == "--zoom" && i + 1 < argc) {
+      if (!number("--zoom", argv[++i], camera_flags.zoom)) return meshlit::kExitUsage;
     } else if (a == "--show" && i + 1 < argc) {
       show = argv[++i];
     } else if (a == "--size" && i + 1 < argc) {
@@ -76,6 +107,13 @@ int main(int argc, char** argv) {
     }
     b = e + 1;
   }
+  {
+    meshlit::Camera check;
+    if (const std::string bad = meshlit::apply_camera_flags(camera_flags, check); !bad.empty()) {
+      std::fprintf(stderr, "meshlit: %s\n", bad.c_str());
+      return meshlit::kExitUsage;
+    }
+  }
   // Qt aborts without a display; say so instead.
   const char* display = std::getenv("DISPLAY");
   const char* platform = std::getenv("QT_QPA_PLATFORM");
@@ -88,6 +126,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   meshlit::MainWindow window;
   window.overlay_flags() = f;
+  window.set_camera_flags(camera_flags);
   if (width > 0) window.view_widget()->setFixedSize(width, height);
   window.resize(1100, 750);
   window.show();

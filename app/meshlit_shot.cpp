@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <unistd.h>
 #include <vtkCamera.h>
@@ -18,6 +19,7 @@
 
 #include "app/offscreen.hpp"
 #include "app/tool_main.hpp"
+#include "lighting/camera.hpp"
 #include "lighting/model.hpp"
 #include "lighting/mtl.hpp"
 #include "lighting/scene_json.hpp"
@@ -39,19 +41,22 @@ double ms_since(Clock::time_point t) {
 int main(int argc, char** argv) {
   const auto start = Clock::now();
   CLI::App app{
-      "Renders MESH under a scene (../shared/scene-format.md) offscreen to a PNG, with the\n"
+      "Renders MESH under a scene (docs/scene-format.md) offscreen to a PNG or JPEG, with the\n"
       "lighting in meshlit's own shaders. Flags override the scene. With no scene, the\n"
       "default camera, headlight and material frame the mesh.\n"
       "Exit codes: 0 ok, 2 usage, 3 bad input (mesh or scene), 4 rendering failed.",
       "meshlit-shot"};
   std::string mesh_path, scene_path, out, size, shading, specular, face, vertex, dump_dir;
+  CameraFlags camera_flags;
   double crease = -1;
   int samples = 0, frames_turn = 0, frames_orbit = 0;
   bool no_specialize = false, stats = false;
   std::string lighting = "shader";
   app.add_option("MESH", mesh_path, "mesh file (wins over the scene's \"mesh\")");
   app.add_option("--scene", scene_path, "scene file (JSON)");
-  app.add_option("-o,--output", out, "output PNG, written whole or not at all")->required();
+  app.add_option("-o,--output", out,
+                 "output image, .png or .jpg/.jpeg (quality 95), written whole or not at all")
+      ->required();
   app.add_option("--size", size, "WxH, e.g. 800x600");
   app.add_option("--shading", shading, "flat | gouraud | phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
@@ -76,6 +81,12 @@ int main(int argc, char** argv) {
   app.add_option("--orbit", frames_orbit, "N frames moving the camera around the model")
       ->check(CLI::Range(1, 3600))
       ->excludes(turn);
+  app.add_option("--up", camera_flags.up, "the up axis: +X, -X, +Y, -Y, +Z, -Z or x,y,z (camera.view_up)");
+  app.add_option("--view", camera_flags.view, "front | back | left | right | top | bottom | iso")
+      ->check(CLI::IsMember({"front", "back", "left", "right", "top", "bottom", "iso"}));
+  app.add_option("--azimuth", camera_flags.azimuth, "degrees about the view-up, after the view");
+  app.add_option("--elevation", camera_flags.elevation, "degrees about the camera's right axis, after that");
+  app.add_option("--zoom", camera_flags.zoom, "> 0: the distance to the focal point is divided by it");
   app.add_flag("--no-specialize", no_specialize,
                "one shader holding every feature, for comparison");
   app.add_option("--dump-shaders", dump_dir,
@@ -121,6 +132,15 @@ int main(int argc, char** argv) {
                              : vertex == "file"  ? VertexNormalSource::file
                                                  : VertexNormalSource::uniform;
     if (crease >= 0) scene.normals.crease_angle_degrees = crease;
+    if (const std::string bad = apply_camera_flags(camera_flags, scene.camera); !bad.empty()) {
+      std::fprintf(stderr, "meshlit-shot: %s\n", bad.c_str());
+      return int(kExitUsage);
+    }
+    if (!writable_image_format(out)) {
+      std::fprintf(stderr, "meshlit-shot: -o %s: the image must end in .png, .jpg or .jpeg\n",
+                   out.c_str());
+      return int(kExitUsage);
+    }
     if (mesh_path.empty()) {
       if (scene.mesh.empty()) {
         std::fprintf(stderr, "meshlit-shot: no mesh: give MESH or a scene with \"mesh\"\n");
@@ -182,7 +202,7 @@ int main(int argc, char** argv) {
 
     t = Clock::now();
     if (frames_turn <= 0 && frames_orbit <= 0) {
-      write_png(window, out);
+      write_image(window, out);
     } else {
       // N frames OUT-0001.png ...: the camera as framed for the first stays put (turntable) or
       // circles the focal point about the view-up axis (orbit).
@@ -199,7 +219,8 @@ int main(int argc, char** argv) {
       cam->GetClippingRange(range);
       fixed.camera.clipping_range = std::array<double, 2>{range[0], range[1]};
       const int n = std::max(frames_turn, frames_orbit);
-      const std::string stem = fs::path(out).replace_extension().string();
+      const std::string stem = fs::path(out).replace_extension().string(),
+                        ext = fs::path(out).extension().string();
       for (int k = 0; k < n; ++k) {
         const double degrees = 360.0 * k / n;
         if (frames_turn > 0) {
@@ -212,8 +233,8 @@ int main(int argc, char** argv) {
         }
         window->Render();
         char name[32];
-        std::snprintf(name, sizeof name, "-%04d.png", k + 1);
-        write_png(window, stem + name);
+        std::snprintf(name, sizeof name, "-%04d", k + 1);
+        write_image(window, stem + name + ext);
       }
     }
     const double png_ms = ms_since(t);

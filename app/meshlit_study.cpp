@@ -211,7 +211,7 @@ void plot(const std::string& path, const std::string& title, const std::vector<S
   view->GetRenderWindow()->Render();
   view->GetRenderWindow()
       ->Render();  // the first frame lays the chart out, the second draws the plots in it
-  write_png(view->GetRenderWindow(), path);
+  write_image(view->GetRenderWindow(), path);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ add_library(meshlit_lighting
   mtl.cpp
   scene_json.cpp
   shader.cpp
+  camera.cpp
   study.cpp
   vtk_scene.cpp
 )

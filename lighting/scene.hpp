@@ -16,12 +16,17 @@ namespace meshlit {
 using Rgb = glm::dvec3;
 using Rgba = glm::dvec4;
 
-// Fields left out take their value from the framing camera (vtkRenderer::ResetCamera on the
-// transformed mesh's bounds), see frame_camera() in camera.hpp.
+// Fields left out take their value from the framing camera (the transformed mesh's bounds,
+// as vtkRenderer::ResetCamera frames them, with this view angle), see resolve_camera() in
+// camera.hpp.
 struct Camera {
+  enum class View { front, back, left, right, top, bottom, iso };
   std::optional<glm::dvec3> position, focal_point, view_up;
   double view_angle_degrees = 30;                       // vertical field of view, 1..179
   std::optional<std::array<double, 2>> clipping_range;  // near, far: 0 < near < far
+  View view = View::front;  // where the framing camera sits; ignored where position is given
+  double azimuth_degrees = 0, elevation_degrees = 0;  // applied in this order, then zoom
+  double zoom = 1;                                    // > 0: the distance is divided by it
 };
 
 // One factor of the model matrix M = steps[0] * steps[1] * ...: the last acts first.
@@ -83,6 +88,7 @@ Material resolve(const Material& base, const MaterialOverrides& over);
 MaterialOverrides layered(const MaterialOverrides& under, const MaterialOverrides& over);
 
 struct Scene {
+  std::string file;               // the file it was read from, for errors ("" if made in code)
   std::string mesh;               // as written in the file: relative to the scene file's folder
   int width = 800, height = 600;  // each 1..16384
   Rgb background{0, 0, 0};

@@ -7,6 +7,7 @@
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
+#include "lighting/camera.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/read.hpp"
 
@@ -205,8 +206,19 @@ Light parse_light(const Node& n) {
 }
 
 Camera parse_camera(const Node& n) {
-  n.object({"position", "focal_point", "view_up", "view_angle", "clipping_range"});
+  n.object({"position", "focal_point", "view_up", "view_angle", "clipping_range", "view",
+            "azimuth", "elevation", "zoom"});
   Camera c;
+  if (n.has("view"))
+    c.view = n.at("view").choice<Camera::View>(
+        {{"front", Camera::View::front}, {"back", Camera::View::back},
+         {"left", Camera::View::left}, {"right", Camera::View::right},
+         {"top", Camera::View::top}, {"bottom", Camera::View::bottom},
+         {"iso", Camera::View::iso}});
+  if (n.has("azimuth")) c.azimuth_degrees = n.at("azimuth").number(-kInf, kInf, "(degrees)");
+  if (n.has("elevation"))
+    c.elevation_degrees = n.at("elevation").number(-kInf, kInf, "(degrees)");
+  if (n.has("zoom")) c.zoom = n.at("zoom").number_above(0, "> 0");
   if (n.has("position")) c.position = n.at("position").vec<3>(-kInf, kInf, "(x, y, z)");
   if (n.has("focal_point")) c.focal_point = n.at("focal_point").vec<3>(-kInf, kInf, "(x, y, z)");
   if (n.has("view_up")) {
@@ -327,6 +339,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   n.object({"mesh", "size", "background", "camera", "transform", "shading", "specular", "normals",
             "two_sided", "global_ambient", "lights", "material", "back_material"});
   Scene s;
+  s.file = file;
   if (n.has("mesh")) s.mesh = n.at("mesh").string();
   if (n.has("size")) {
     const Node sz = n.at("size");
@@ -434,6 +447,10 @@ std::string scene_to_json(const Scene& s) {
   if (s.camera.focal_point) cam["focal_point"] = arr(*s.camera.focal_point);
   if (s.camera.view_up) cam["view_up"] = arr(*s.camera.view_up);
   cam["view_angle"] = s.camera.view_angle_degrees;
+  cam["view"] = to_string(s.camera.view);
+  cam["azimuth"] = s.camera.azimuth_degrees;
+  cam["elevation"] = s.camera.elevation_degrees;
+  cam["zoom"] = s.camera.zoom;
   if (s.camera.clipping_range)
     cam["clipping_range"] = {(*s.camera.clipping_range)[0], (*s.camera.clipping_range)[1]};
   j["camera"] = cam;

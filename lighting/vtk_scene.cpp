@@ -20,6 +20,8 @@
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLShaderProperty.h>
+#include <vtkImageWriter.h>
+#include <vtkJPEGWriter.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -36,11 +38,33 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "lighting/camera.hpp"
 #include "lighting/model.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/normals.hpp"
+#include "meshio/read.hpp"
 
 namespace meshlit {
+
+namespace {
+
+// What the camera depends on: set_scene resolves it again only when one of these changed.
+struct CameraInputs {
+  Camera camera;
+  glm::dmat4 model;
+  int width, height;
+  unsigned mesh_generation;
+  bool operator==(const CameraInputs& o) const {
+    const Camera &a = camera, &b = o.camera;
+    return a.position == b.position && a.focal_point == b.focal_point && a.view_up == b.view_up &&
+           a.view_angle_degrees == b.view_angle_degrees && a.clipping_range == b.clipping_range &&
+           a.view == b.view && a.azimuth_degrees == b.azimuth_degrees &&
+           a.elevation_degrees == b.elevation_degrees && a.zoom == b.zoom && model == o.model &&
+           width == o.width && height == o.height && mesh_generation == o.mesh_generation;
+  }
+};
+
+}  // namespace
 
 struct SceneView::Impl {
   vtkNew<vtkRenderer> renderer;
@@ -60,6 +84,8 @@ struct SceneView::Impl {
   std::vector<std::string> uniforms;
   bool cpu = false;
   std::string mesh_path;
+  unsigned mesh_generation = 0;  // counts set_mesh calls
+  std::optional<CameraInputs> camera_inputs;
 
   void upload(vtkShaderProgram* p);
   void cpu_colours();
@@ -307,6 +333,7 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     }
   }
   impl_->mesh_path = lm.path;
+  ++impl_->mesh_generation;
   impl_->polydata->SetPoints(points);
   impl_->polydata->GetPointData()->SetNormals(normals);
   impl_->polydata->SetPolys(tris);
@@ -380,29 +407,30 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   m.actor->SetForceTranslucent(translucent);
   m.renderer->SetUseDepthPeeling(translucent);
 
-  // The camera: VTK's framing of the transformed mesh, then the scene's own fields over it.
-  vtkCamera* cam = m.renderer->GetActiveCamera();
-  cam->SetPosition(0, 0, 1);
-  cam->SetFocalPoint(0, 0, 0);
-  cam->SetViewUp(0, 1, 0);
-  cam->SetViewAngle(s.camera.view_angle_degrees);
-  m.renderer->ResetCamera();
-  if (s.camera.focal_point) cam->SetFocalPoint(&(*s.camera.focal_point)[0]);
-  if (s.camera.position) cam->SetPosition(&(*s.camera.position)[0]);
-  if (s.camera.view_up) cam->SetViewUp(&(*s.camera.view_up)[0]);
-  {
-    glm::dvec3 p, fp, up;
-    cam->GetPosition(&p.x);
-    cam->GetFocalPoint(&fp.x);
-    cam->GetViewUp(&up.x);
-    const glm::dvec3 d = fp - p;
-    if (glm::length(glm::cross(d, up)) <= 1e-12 * glm::length(d) * glm::length(up))
-      throw InputError(m.mesh_path, "", "camera: view_up is parallel to the view direction");
+  // The camera (camera.hpp), set again only when what it depends on changed: so that in the
+  // app, editing a light keeps the camera the user turned.
+  int w = s.width, h = s.height;
+  if (vtkRenderWindow* rw = m.renderer->GetRenderWindow(); rw && rw->GetSize()[0] > 0) {
+    w = rw->GetSize()[0];
+    h = rw->GetSize()[1];
   }
-  if (s.camera.clipping_range)
-    cam->SetClippingRange((*s.camera.clipping_range)[0], (*s.camera.clipping_range)[1]);
-  else
-    m.renderer->ResetCameraClippingRange();
+  const Bounds world = transformed_bounds(Bounds{{b[0], b[2], b[4]}, {b[1], b[3], b[5]}}, m.model);
+  const CameraInputs inputs{s.camera, m.model, w, h, m.mesh_generation};
+  if (!m.camera_inputs || !(*m.camera_inputs == inputs)) {
+    const CameraPose pose = resolve_camera(s.camera, world, w, h, s.file);
+    vtkCamera* cam = m.renderer->GetActiveCamera();
+    cam->SetPosition(&pose.position.x);
+    cam->SetFocalPoint(&pose.focal_point.x);
+    cam->SetViewUp(&pose.view_up.x);
+    cam->SetViewAngle(pose.view_angle_degrees);
+    if (s.camera.clipping_range) {
+      cam->SetClippingRange((*s.camera.clipping_range)[0], (*s.camera.clipping_range)[1]);
+    } else {
+      double wb[6] = {world.lo.x, world.hi.x, world.lo.y, world.hi.y, world.lo.z, world.hi.z};
+      m.renderer->ResetCameraClippingRange(wb);
+    }
+    m.camera_inputs = inputs;
+  }
   if (m.cpu) m.cpu_colours();
 }
 
@@ -540,17 +568,32 @@ std::vector<unsigned char> read_rgb(vtkRenderWindow* window) {
   return {a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues()};
 }
 
-void write_png(vtkRenderWindow* window, const std::string& path) {
+bool writable_image_format(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  return ext == "png" || ext == "jpg" || ext == "jpeg";
+}
+
+void write_image(vtkRenderWindow* window, const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (!writable_image_format(path))
+    throw InputError(path, "", "cannot write '." + ext + "' images: use .png, .jpg or .jpeg");
   const auto g = grab(window);
-  const std::string tmp = path + ".partial-" + std::to_string(::getpid()) + ".png";
-  vtkNew<vtkPNGWriter> writer;
+  const std::string tmp = path + ".partial-" + std::to_string(::getpid()) + "." + ext;
+  vtkSmartPointer<vtkImageWriter> writer;
+  if (ext == "png") {
+    writer = vtkSmartPointer<vtkPNGWriter>::New();
+  } else {
+    auto jpeg = vtkSmartPointer<vtkJPEGWriter>::New();
+    jpeg->SetQuality(95);
+    writer = jpeg;
+  }
   writer->SetFileName(tmp.c_str());
   writer->SetInputConnection(g->GetOutputPort());
   writer->Write();
   std::error_code ec;
   if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp)) {
     std::filesystem::remove(tmp, ec);
-    throw InputError(path, "", "cannot write the PNG");
+    throw InputError(path, "", "cannot write the image");
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {

@@ -106,8 +106,10 @@ FrameTiming time_frames(vtkRenderWindow* window, vtkRenderer* renderer, int fram
 // The window's last frame as 8-bit RGB, rows from the bottom (as VTK reads them).
 std::vector<unsigned char> read_rgb(vtkRenderWindow* window);
 
-// The window's last frame as a PNG, written beside `path` and renamed over it: a failed write
-// leaves no partial file and an existing `path` as it was. InputError naming `path` on failure.
-void write_png(vtkRenderWindow* window, const std::string& path);
+// The window's last frame as a PNG, or a JPEG (quality 95) where `path` ends in .jpg or .jpeg,
+// written beside `path` and renamed over it: a failed write leaves no partial file and an
+// existing `path` as it was. InputError naming `path` on failure or another extension.
+bool writable_image_format(const std::string& path);
+void write_image(vtkRenderWindow* window, const std::string& path);
 
 }  // namespace meshlit

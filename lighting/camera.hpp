@@ -1,0 +1,68 @@
+#pragma once
+// The camera a scene asks for, resolved to a pose in world coordinates (docs/scene-format.md,
+// `camera`). No VTK here: the adapter hands the pose to vtkCamera as it is.
+//
+// The framing camera looks at the bounds B of the transformed mesh:
+//   focal point  the centre of B;
+//   distance     r / sin(θ/2), r half of B's diagonal (0.5 where B is a point, as VTK does),
+//                θ the scene's vertical view angle, or in an image taller than wide the
+//                horizontal one, 2·atan(tan(view_angle/2)·width/height);
+//   direction    the one `view` names, relative to the unit up vector u:
+//                F = the part of +z perpendicular to u, normalized (F = ∓y where u is within
+//                1e-6 of ±z), R = u × F; front F, back −F, left −R, right R, top u,
+//                bottom −u, iso normalize(F + R + u);
+//   view-up      u, except top (−F) and bottom (F).
+// The scene's position, focal point and view-up replace the framing camera's where given.
+// Then, whatever the camera: azimuth turns the position about the view-up through the focal
+// point (positive: towards the camera's right); elevation turns position and view-up together
+// about the camera's right axis (positive: up), which is VTK's Elevation followed by
+// OrthogonalizeViewUp for |elevation| < 90 and stays defined at ±90; zoom divides the distance
+// to the focal point.
+//
+// Errors (InputError naming `scene_file`, or "command line" when it is empty, and the JSON
+// path): a position at the focal point, a view-up parallel to the view direction, a camera
+// too far from its focal point for double precision.
+
+#include <optional>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "lighting/scene.hpp"
+
+namespace meshlit {
+
+struct Bounds {
+  glm::dvec3 lo{0}, hi{0};  // componentwise lo <= hi
+};
+
+// The box around the eight corners of `b` taken through `m` (what VTK's actor bounds are).
+Bounds transformed_bounds(const Bounds& b, const glm::dmat4& m);
+
+struct CameraPose {
+  glm::dvec3 position{0, 0, 1}, focal_point{0}, view_up{0, 1, 0};  // world coordinates
+  double view_angle_degrees = 30;                                  // vertical
+};
+
+CameraPose resolve_camera(const Camera& camera, const Bounds& world_bounds, int width, int height,
+                          const std::string& scene_file);
+
+// An up axis as the command line gives it: "+X", "-y", "Z" (sign optional, either case) or
+// "x,y,z" (three finite numbers, not all zero). False for anything else.
+bool parse_up(const std::string& text, glm::dvec3& up);
+
+// The camera flags of meshlit-shot and meshlit, each over the scene's field where given.
+struct CameraFlags {
+  std::string up;    // --up: as parse_up reads it
+  std::string view;  // --view: a Camera::View name
+  std::optional<double> azimuth, elevation, zoom;
+};
+// Returns "" or the one-line usage error ("--up: expected ..."); `camera` is changed only then.
+std::string apply_camera_flags(const CameraFlags& flags, Camera& camera);
+
+// Names of Camera::View for flags, menus and JSON, in the enum's order.
+const char* to_string(Camera::View v);
+bool parse(const std::string& s, Camera::View& v);
+
+}  // namespace meshlit
