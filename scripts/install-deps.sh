@@ -12,6 +12,7 @@ packages=(
   libgtest-dev         # GoogleTest
   libbenchmark-dev     # Google Benchmark
   nlohmann-json3-dev   # scene JSON
+  python3-jsonschema   # tests/schema_test.py: docs/scene.schema.json against data/scenes
   libcli11-dev         # command-line arguments
   libvtk9-qt-dev qtbase5-dev  # the desktop app (Qt 5 Widgets + QVTKOpenGLNativeWidget)
   xvfb xauth           # a real X server for the app's tests

@@ -11,6 +11,8 @@ gtest_discover_tests(meshio_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_executable(lighting_tests scene_test.cpp model_test.cpp)
 target_link_libraries(lighting_tests PRIVATE meshlit::lighting GTest::gtest_main meshlit_warnings)
 gtest_discover_tests(lighting_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+add_test(NAME schema_validatesDataScenes COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.py ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${PROJECT_SOURCE_DIR}/data/scenes)
+set_tests_properties(schema_validatesDataScenes PROPERTIES LABELS unit)
 
 # The commands, on real files, as a user runs them.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
