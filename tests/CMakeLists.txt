@@ -10,6 +10,12 @@ gtest_discover_tests(meshio_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(lighting_tests scene_test.cpp model_test.cpp)
 target_link_libraries(lighting_tests PRIVATE meshlit::lighting GTest::gtest_main meshlit_warnings)
+# docs/scene.schema.json against the scene reader (keys, defaults, examples), and against data/scenes.
+target_sources(lighting_tests PRIVATE schema_agreement_test.cpp)
+target_link_libraries(lighting_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(lighting_tests PRIVATE MESHLIT_SCENE_SCHEMA="${PROJECT_SOURCE_DIR}/docs/scene.schema.json")
+# Its test cases are made from the schema: a changed schema rebuilds the test and rediscovers them.
+set_source_files_properties(schema_agreement_test.cpp PROPERTIES OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/docs/scene.schema.json)
 gtest_discover_tests(lighting_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_test(NAME schema_validatesDataScenes COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.py ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${PROJECT_SOURCE_DIR}/data/scenes)
 set_tests_properties(schema_validatesDataScenes PROPERTIES LABELS unit)
