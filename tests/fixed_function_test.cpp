@@ -1,6 +1,9 @@
 // The independent check: the Gouraud + Blinn scenes also drawn by Mesa's own fixed-function
-// lighting (glLight, glMaterial in an OSMesa compatibility-profile context, the camera from
-// glFrustum and a look-at matrix computed here, not from VTK). A misreading shared by the GLSL
+// lighting (glLight, glMaterial in an OSMesa compatibility-profile context). Nothing comes from
+// meshlit's own geometry: the camera is the contract's (contract.hpp), through glFrustum and
+// its view matrix; each light is given to glLightfv in its own frame under GL's modelview
+// stack (I for camera lights, V for world ones, V·M for object ones), so GL takes it to eye
+// coordinates; the vertex normals are contract.hpp's uniform mean. A misreading shared by the GLSL
 // and the CPU reference would still show here. Spots stay below 90 degrees (GL clamps the spot
 // cosine first, which the contract does not). Metric, over pixels covered in both images with
 // their 3x3 neighbourhood (the silhouette excluded): mean channel difference <= 1/255, largest
@@ -27,6 +30,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "app/offscreen.hpp"
+#include "contract.hpp"
 #include "image_compare.hpp"
 #include "lighting/model.hpp"
 #include "lighting/scene_json.hpp"
@@ -39,12 +43,7 @@ using namespace meshlit;
 
 namespace {
 
-struct GlCamera {
-  glm::dvec3 eye, focal, up;
-  double angle = 30, near = 0.1, far = 100;
-};
-
-std::vector<unsigned char> ours(const LoadedMesh& mesh, const Scene& s, GlCamera& cam) {
+std::vector<unsigned char> ours(const LoadedMesh& mesh, const Scene& s) {
   OffscreenContext context(s.width, s.height);
   vtkGenericOpenGLRenderWindow* window = context.window();
   window->SetMultiSamples(0);
@@ -54,12 +53,6 @@ std::vector<unsigned char> ours(const LoadedMesh& mesh, const Scene& s, GlCamera
   view.set_mesh(mesh, s);
   view.set_scene(s, m, m, true);
   window->Render();
-  vtkCamera* c = view.renderer()->GetActiveCamera();
-  c->GetPosition(&cam.eye.x);
-  c->GetFocalPoint(&cam.focal.x);
-  c->GetViewUp(&cam.up.x);
-  cam.angle = c->GetViewAngle();
-  c->GetClippingRange(cam.near, cam.far);
   return read_rgb(window);
 }
 
@@ -68,8 +61,17 @@ void gl_colour(GLenum face, GLenum what, const Rgba& c) {
   glMaterialfv(face, what, v);
 }
 
-std::vector<unsigned char> fixed_function(const LoadedMesh& mesh, const Scene& s,
-                                          const GlCamera& cam) {
+std::vector<unsigned char> fixed_function(const LoadedMesh& mesh, const Scene& s) {
+  std::vector<contract::V3> points;
+  std::vector<std::vector<int>> faces;
+  for (auto v : mesh.mesh.vertices())
+    points.push_back({mesh.mesh.point(v)[0], mesh.mesh.point(v)[1], mesh.mesh.point(v)[2]});
+  for (auto f : mesh.mesh.faces()) {
+    faces.emplace_back();
+    for (auto v : mesh.mesh.fv_range(f)) faces.back().push_back(v.idx());
+  }
+  const contract::Camera cam = contract::camera(s, points);
+  const double near = 0.5, far = 50;  // the unit sphere is 2.5 to 8 from the eye here
   OffscreenContext context(s.width, s.height, true);
   glViewport(0, 0, s.width, s.height);
   glClearColor(float(s.background.r), float(s.background.g), float(s.background.b), 1);
@@ -77,28 +79,28 @@ std::vector<unsigned char> fixed_function(const LoadedMesh& mesh, const Scene& s
   glEnable(GL_DEPTH_TEST);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  const double top = cam.near * std::tan(glm::radians(cam.angle) / 2),
+  const double top = near * std::tan(glm::radians(cam.angle) / 2),
                right = top * s.width / s.height;
-  glFrustum(-right, right, -top, top, cam.near, cam.far);
+  glFrustum(-right, right, -top, top, near, far);
   glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();  // lights are given in eye coordinates
-  const glm::dmat4 view = view_matrix(cam.eye, cam.focal, cam.up),
-                   model = model_matrix(s.transform);
-  const std::vector<EyeLight> lights = eye_lights(s.lights, view, model);
+  const glm::dmat4 view = contract::view(cam), model = contract::model(s.transform);
   glEnable(GL_LIGHTING);
   glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   const GLfloat ga[4] = {float(s.global_ambient.r), float(s.global_ambient.g),
                          float(s.global_ambient.b), 1};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ga);
-  for (std::size_t i = 0; i < lights.size(); ++i) {
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
     const GLenum L = GLenum(GL_LIGHT0 + i);
-    const EyeLight& l = lights[i];
+    const Light& l = s.lights[i];
     glEnable(L);
-    const GLfloat pos[4] = {float(l.at_infinity ? l.direction.x : l.position.x),
-                            float(l.at_infinity ? l.direction.y : l.position.y),
-                            float(l.at_infinity ? l.direction.z : l.position.z),
-                            l.at_infinity ? 0.f : 1.f};
+    // GL transforms the position and spot direction by the modelview current at glLightfv.
+    const glm::dmat4 frame = l.frame == LightFrame::camera  ? glm::dmat4(1)
+                             : l.frame == LightFrame::world ? view
+                                                            : view * model;
+    glLoadMatrixd(glm::value_ptr(frame));
+    const GLfloat pos[4] = {float(l.position.x), float(l.position.y), float(l.position.z),
+                            float(l.position.w)};
     glLightfv(L, GL_POSITION, pos);
     const GLfloat a[4] = {float(l.ambient.r), float(l.ambient.g), float(l.ambient.b), 1};
     const GLfloat d[4] = {float(l.diffuse.r), float(l.diffuse.g), float(l.diffuse.b), 1};
@@ -110,11 +112,11 @@ std::vector<unsigned char> fixed_function(const LoadedMesh& mesh, const Scene& s
     glLightf(L, GL_LINEAR_ATTENUATION, float(l.attenuation.y));
     glLightf(L, GL_QUADRATIC_ATTENUATION, float(l.attenuation.z));
     if (l.spot) {
-      const GLfloat dir[3] = {float(l.spot_direction.x), float(l.spot_direction.y),
-                              float(l.spot_direction.z)};
+      const GLfloat dir[3] = {float(l.spot->direction.x), float(l.spot->direction.y),
+                              float(l.spot->direction.z)};
       glLightfv(L, GL_SPOT_DIRECTION, dir);
-      glLightf(L, GL_SPOT_CUTOFF, float(glm::degrees(std::acos(l.spot_cos_cutoff))));
-      glLightf(L, GL_SPOT_EXPONENT, float(l.spot_exponent));
+      glLightf(L, GL_SPOT_CUTOFF, float(l.spot->cutoff_degrees));
+      glLightf(L, GL_SPOT_EXPONENT, float(l.spot->exponent));
     }
   }
   const Material m = resolve(Material{}, s.material);
@@ -127,16 +129,13 @@ std::vector<unsigned char> fixed_function(const LoadedMesh& mesh, const Scene& s
   glShadeModel(GL_SMOOTH);
   const glm::dmat4 mv = view * model;
   glLoadMatrixd(glm::value_ptr(mv));
-  const FaceTable t = face_table(mesh.mesh);
-  Normals<double> n;
-  compute_normals(t, NormalOptions{}, n);
+  const std::vector<contract::V3> normals = contract::uniform_normals(points, faces);
   glBegin(GL_TRIANGLES);
-  for (std::size_t f = 0; f < t.face_count(); ++f)
-    for (std::uint32_t c = t.face_start[f] + 1; c + 1 < t.face_start[f + 1]; ++c)
-      for (std::uint32_t k : {t.face_start[f], c, c + 1}) {
-        const std::uint32_t v = t.corner_vertex[k];
-        glNormal3dv(&n.vertex[v][0]);
-        glVertex3dv(&t.points[v][0]);
+  for (const std::vector<int>& f : faces)
+    for (std::size_t c = 1; c + 1 < f.size(); ++c)
+      for (int v : {f[0], f[c], f[c + 1]}) {
+        glNormal3dv(&normals[std::size_t(v)].x);
+        glVertex3dv(&points[std::size_t(v)].x);
       }
   glEnd();
   glFinish();
@@ -178,6 +177,21 @@ const FixedCase kCases[] = {
     {"objectFrameLightNonUniformScale",
      R"({"transform": [{"scale": [1.5, 0.8, 1]}, {"rotate": [40, 0, 1, 0]}],
         "lights": [{"position": [2, 1, 1, 1], "frame": "object"}], "material": {"specular": [0.4, 0.4, 0.4, 1], "shininess": 20}})"},
+    // A view and a model that do not commute (both rotate): V·M and M·V put the light apart.
+    {"objectFrameLightObliqueCamera",
+     R"({"camera": {"position": [3, 2.5, 4.5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]},
+        "transform": [{"rotate": [70, 0, 1, 0.3]}, {"scale": [1.3, 1, 0.8]}],
+        "lights": [{"position": [1.8, 0.4, 0.6, 1], "frame": "object"},
+                   {"position": [0, 1, 0, 0], "frame": "object", "diffuse": [0.3, 0.3, 0.6, 1],
+                    "spot": {"direction": [0, -1, 0], "cutoff": 60, "exponent": 2}}],
+        "material": {"specular": [0.5, 0.5, 0.5, 1], "shininess": 25}})"},
+    {"worldAndCameraLightsObliqueCamera",
+     R"({"camera": {"position": [-2, 3, 4], "focal_point": [0.2, 0, 0], "view_up": [0.3, 1, 0]},
+        "transform": [{"rotate": [-40, 1, 0, 0]}],
+        "lights": [{"position": [2, 2, 1, 0], "frame": "world"},
+                   {"position": [-0.5, 0.5, 0, 1], "frame": "camera", "diffuse": [0.2, 0.5, 0.2, 1],
+                    "spot": {"direction": [0.2, -0.2, -1], "cutoff": 35, "exponent": 3}}],
+        "material": {"specular": [0.6, 0.6, 0.6, 1], "shininess": 40}})"},
 };
 
 class FixedFunction : public ::testing::TestWithParam<FixedCase> {};
@@ -192,8 +206,7 @@ TEST_P(FixedFunction, gouraudBlinnMatchesMesasOwnLighting) {
   s.height = 150;
   s.shading = Shading::gouraud;
   s.specular = Highlight::blinn;
-  GlCamera cam;
-  const std::vector<unsigned char> a = ours(sphere, s, cam), b = fixed_function(sphere, s, cam);
+  const std::vector<unsigned char> a = ours(sphere, s), b = fixed_function(sphere, s);
   const test::Difference d = test::interior_difference(a, b, s.width, s.height);
   const std::size_t n = d.channels;
   const double mean = d.mean;

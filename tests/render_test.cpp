@@ -25,6 +25,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "app/offscreen.hpp"
+#include "contract.hpp"
 #include "image_compare.hpp"
 #include "lighting/model.hpp"
 #include "lighting/scene_json.hpp"
@@ -48,8 +49,6 @@ struct Image {
 
 struct Render {
   Image image;
-  glm::dvec3 eye, focal, up;
-  double view_angle = 30;
   int builds = 0;
 };
 
@@ -68,13 +67,14 @@ Render render(const LoadedMesh& mesh, const Scene& scene) {
   r.image.w = scene.width;
   r.image.h = scene.height;
   r.image.rgb = read_rgb(window);
-  vtkCamera* cam = view.renderer()->GetActiveCamera();
-  cam->GetPosition(&r.eye.x);
-  cam->GetFocalPoint(&r.focal.x);
-  cam->GetViewUp(&r.up.x);
-  r.view_angle = cam->GetViewAngle();
   r.builds = view.stats().program_builds;
   return r;
+}
+
+std::vector<contract::V3> mesh_points(const LoadedMesh& m) {
+  std::vector<contract::V3> p;
+  for (auto v : m.mesh.vertices()) p.push_back({m.mesh.point(v)[0], m.mesh.point(v)[1], m.mesh.point(v)[2]});
+  return p;
 }
 
 void write_png(const std::string& path, const Image& im) {
@@ -107,19 +107,22 @@ LoadedMesh plane(int n = 16) {
 int plane_error(const std::string& name, const Scene& scene) {
   const LoadedMesh mesh = plane();
   const Render r = render(mesh, scene);
-  const glm::dmat4 model = model_matrix(scene.transform);
-  const glm::dmat4 view = view_matrix(r.eye, r.focal, r.up);
+  // The camera, matrices and lights from the scene by the contract (contract.hpp), not from
+  // what meshlit handed VTK.
+  const glm::dmat4 model = contract::model(scene.transform);
+  const contract::Camera cam = contract::camera(scene, mesh_points(mesh));
+  const glm::dmat4 view = contract::view(cam);
   const glm::dvec3 p0 = glm::dvec3(model * glm::dvec4(0, 0, 0, 1));
   const glm::dvec3 nw =
-      safe_normalize(glm::transpose(glm::inverse(glm::dmat3(model))) * glm::dvec3(0, 0, 1));
+      contract::unit(glm::transpose(glm::inverse(glm::dmat3(model))) * glm::dvec3(0, 0, 1));
   const glm::dmat4 inv_model = glm::inverse(model);
-  const std::vector<EyeLight> lights = eye_lights(scene.lights, view, model);
+  const std::vector<EyeLight> lights = contract::eye_lights(scene.lights, view, model);
   const Material front = resolve(Material{}, scene.material),
                  back = resolve(front, scene.back_material);
   // Camera basis: w back from the focal point, u right, v up.
-  const glm::dvec3 w = glm::normalize(r.eye - r.focal), u = glm::normalize(glm::cross(r.up, w)),
-                   v = glm::cross(w, u);
-  const double t = std::tan(glm::radians(r.view_angle) / 2),
+  const glm::dvec3 w = glm::normalize(cam.eye - cam.focal),
+                   u = glm::normalize(glm::cross(cam.up, w)), v = glm::cross(w, u);
+  const double t = std::tan(glm::radians(cam.angle) / 2),
                aspect = double(scene.width) / scene.height;
   Image predicted = r.image, diff = r.image;
   int worst = 0, checked = 0;
@@ -130,11 +133,11 @@ int plane_error(const std::string& name, const Scene& scene) {
       const glm::dvec3 dir = -w + sx * u + sy * v;
       const double denom = glm::dot(nw, dir);
       if (std::abs(denom) < 1e-9) continue;
-      const glm::dvec3 pw = r.eye + dir * (glm::dot(nw, p0 - r.eye) / denom);
+      const glm::dvec3 pw = cam.eye + dir * (glm::dot(nw, p0 - cam.eye) / denom);
       const glm::dvec3 pm = glm::dvec3(inv_model * glm::dvec4(pw, 1));
       if (std::abs(pm.x) > 0.97 || std::abs(pm.y) > 0.97) continue;  // off the plane, or its edge
       const glm::dvec3 pe = glm::dvec3(view * glm::dvec4(pw, 1));
-      glm::dvec3 ne = safe_normalize(glm::dmat3(view) * nw);
+      glm::dvec3 ne = contract::unit(glm::dmat3(view) * nw);
       // Facing: the plane's front is its +z side (counter-clockwise from there).
       // Screen winding flips with a mirror and the contract swaps it back: with the normal
       // taken through the inverse transpose, facing is just its side towards the eye.
@@ -240,6 +243,31 @@ INSTANTIATE_TEST_SUITE_P(Cases, PlaneImage, ::testing::ValuesIn(kPlaneCases),
                            return std::string(i.param.name);
                          });
 
+// The cone's edge on the GPU. A camera-frame point light on the plane itself (eye z = -5, as
+// every point of the plane facing the camera at distance 5), its spot pointing along -z with a
+// 90-degree cutoff: for every point of the plane l . s is exactly 0, the edge of the cone, which
+// the contract lights. n . l is 0 there too, so what the light gives is its ambient term alone.
+// Predicted from the equation: e + a_m A + a_m a_i = 0.2 * 0.2 + 0.2 * 0.5 = 0.14 -> 36 of 255
+// (10 if the edge were dark). Metric: every pixel away from the plane's edge within 1.
+TEST(SpotEdge, pointOnTheConeEdgeIsLitOnTheGpu) {
+  const Scene s = with(
+      R"("shading": "phong", "lights": [{"position": [0, 0, -5, 1], "frame": "camera",
+          "ambient": [0.5, 0.5, 0.5, 1], "diffuse": [1, 1, 1, 1], "specular": [1, 1, 1, 1],
+          "spot": {"direction": [0, 0, -1], "cutoff": 90}}])");
+  const Render r = render(plane(), s);
+  const int want = int(std::lround(255 * (0.2 * 0.2 + 0.2 * 0.5)));
+  int checked = 0, worst = 0;
+  for (int y = 50; y < 70; ++y)
+    for (int x = 65; x < 95; ++x) {
+      if (std::abs(x - 80) < 2 && std::abs(y - 60) < 2) continue;  // the light's own point
+      const glm::ivec3 got = r.image.at(x, y);
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(got[k] - want));
+      ++checked;
+    }
+  EXPECT_LE(worst, 1) << "on the cone's edge: want " << want << " in every channel";
+  EXPECT_GT(checked, 500);
+}
+
 TEST(SphereImage, directionalLightAtTheCentre) {
   ExactSurface e = make_surface({Surface::sphere, 5, false, 1});
   const LoadedMesh sphere = as_loaded(std::move(e.mesh), "sphere");
@@ -252,7 +280,9 @@ TEST(SphereImage, directionalLightAtTheCentre) {
     // The centre pixel sees the point (0, 0, 1) with normal +z, 4 from the eye.
     const Shade want =
         shade({0, 0, -4}, {0, 0, 1}, resolve(Material{}, s.material), s.global_ambient,
-              eye_lights(s.lights, view_matrix(r.eye, r.focal, r.up), glm::dmat4(1)), s.specular);
+              contract::eye_lights(s.lights, contract::view(contract::camera(s, mesh_points(sphere))),
+                                   glm::dmat4(1)),
+              s.specular);
     const glm::ivec3 got = r.image.at(80, 60);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want.colour[k] * 255, 2.0) << "channel " << k;
   }
