@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf(
           "meshlit [MESH|SCENE]: inspect a mesh under the light and material model of "
-          "scene-format.md.\n"
+          "docs/scene-format.md.\n"
           "  --screenshot OUT.png   open the window, render the first frame, save it as OUT.png, "
           "exit\n"
           "  --size WxH             the view's size in pixels (with --screenshot)\n"

@@ -1,5 +1,5 @@
 #pragma once
-// The lighting equation of ../shared/scene-format.md on the CPU, in double: the single C++
+// The lighting equation of `docs/scene-format.md` on the CPU, in double: the single C++
 // statement of the model, which the GPU images are checked against. One function per term.
 // Everything is in eye coordinates (the camera at the origin looking down -z).
 //

@@ -1,5 +1,5 @@
 #pragma once
-// A scene: the mesh, camera, model transform, lights and materials of ../shared/scene-format.md
+// A scene: the mesh, camera, model transform, lights and materials of `docs/scene-format.md`
 // (format version 1), as plain data. Every default here is the contract's. Colours are linear
 // RGBA; angles in degrees; positions in the frame their light names.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The scene format (../shared/scene-format.md) in and out of JSON.
+// The scene format (`docs/scene-format.md`) in and out of JSON.
 //
 // Reading validates everything: an unknown key, a value of the wrong type, a vector of the
 // wrong length, a non-finite number or a value out of range is an InputError naming the file,

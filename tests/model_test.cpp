@@ -1,5 +1,5 @@
 // The CPU reference of the lighting equation, term by term, against values worked out by hand
-// from ../shared/scene-format.md, including its edge cases.
+// from `docs/scene-format.md`, including its edge cases.
 
 #include <cmath>
 

@@ -512,7 +512,7 @@ TEST_P(Golden, matchesItsBaseline) {
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                          ::testing::Values("teapot-brass", "teapot-plastic", "teapot-matte",
                                            "red-light-red-ambient", "spotlight", "emissive",
-                                           "object-light", "two-sided-flat"),
+                                           "object-light", "two-sided-flat", "phong-highlight"),
                          [](const ::testing::TestParamInfo<std::string>& i) {
                            std::string n = i.param;
                            for (char& c : n)
