@@ -241,7 +241,7 @@ vtkRenderer* SceneView::renderer() {
 void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool creases = scene.normals.crease_angle_degrees < 180;
-  const FaceTable table = face_table(lm.mesh, creases);
+  const FaceTable table = face_table(lm, creases);  // normals follow the file's vertices
   NormalOptions o;
   o.face = scene.normals.face == FaceNormalSource::newell ? FaceNormalMethod::newell
                                                           : FaceNormalMethod::cross;

@@ -90,6 +90,15 @@ FaceTable face_table(const Mesh& mesh, bool with_adjacency) {
   return t;
 }
 
+FaceTable face_table(const LoadedMesh& m, bool with_adjacency) {
+  FaceTable t = face_table(m.mesh, with_adjacency);
+  if (m.mesh.n_vertices() > m.file_vertex_count && m.file_vertex.size() == m.mesh.n_vertices()) {
+    t.file_vertex = m.file_vertex;
+    t.file_vertices = m.file_vertex_count;
+  }
+  return t;
+}
+
 namespace {
 
 template <class T>
@@ -228,23 +237,25 @@ struct UnionFind {
   }
 };
 
-// Assigns corner_slot/slot_vertex: corners at one vertex that are connected across edges
-// whose faces' normals differ by at most the crease angle share a slot.
+// Assigns corner_slot/slot_vertex: corners at one file vertex that are connected across edges
+// whose faces' normals differ by at most the crease angle share a slot. `corner_file` is each
+// corner's file vertex (t.corner_vertex itself when the table has no copies).
 template <class T>
-void crease_slots(const FaceTable& t, double crease_degrees, Normals<T>& out) {
-  const std::size_t nc = t.corner_vertex.size(), nv = t.vertex_count();
+void crease_slots(const FaceTable& t, const std::uint32_t* corner_file, double crease_degrees,
+                  Normals<T>& out) {
+  const std::size_t nc = t.corner_vertex.size(), nfv = t.file_vertex_count();
   const double limit = crease_degrees * M_PI / 180;
   std::vector<std::uint32_t> corner_face(nc);
   for (std::size_t f = 0; f < t.face_count(); ++f)
     for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c)
       corner_face[c] = std::uint32_t(f);
-  // Each corner names its neighbour at its own vertex across its outgoing edge; the corner at
-  // the edge's other end is named from the neighbouring face's side, so one pass sees every
-  // pair once.
   // Smooth when the angle is at most the limit. The dot product of the unit normals decides
   // all but the pairs within 1e-9 of the threshold, which atan2 decides exactly.
   const double cos_limit = std::cos(limit);
-  auto smooth = [&](const Vec3d& a, const Vec3d& b) {
+  auto smooth = [&](std::uint32_t c, std::uint32_t o) {
+    const auto& fa = out.face[corner_face[c]];
+    const auto& fb = out.face[corner_face[o]];
+    const Vec3d a(fa[0], fa[1], fa[2]), b(fb[0], fb[1], fb[2]);
     if (a.sqrnorm() == 0 || b.sqrnorm() == 0) return true;  // a degenerate face joins
     const double d = OpenMesh::dot(a, b);
     if (d > cos_limit + 1e-9) return true;
@@ -252,22 +263,60 @@ void crease_slots(const FaceTable& t, double crease_degrees, Normals<T>& out) {
     return angle_between(a, b) <= limit;
   };
   UnionFind uf(nc);
-  for (std::uint32_t c = 0; c < nc; ++c) {
-    const std::uint32_t o = t.corner_across[c];
-    if (o == kNoCorner) continue;
-    const auto& a = out.face[corner_face[c]];
-    const auto& b = out.face[corner_face[o]];
-    if (smooth(Vec3d(a[0], a[1], a[2]), Vec3d(b[0], b[1], b[2]))) uf.join(c, o);
+  if (t.file_vertex.empty()) {
+    // The mesh's edges are the file's. Each corner names its neighbour at its own vertex
+    // across its outgoing edge; the corner at the edge's other end is named from the
+    // neighbouring face's side, so one pass sees every pair once.
+    for (std::uint32_t c = 0; c < nc; ++c) {
+      const std::uint32_t o = t.corner_across[c];
+      if (o != kNoCorner && smooth(c, o)) uf.join(c, o);
+    }
+  } else {
+    // The file's edges: every face's edges as pairs of file vertices, sorted so that the faces
+    // on one edge (two, or more on a non-manifold edge, in either direction) come together.
+    // Each pair of them that is smooth joins its corners at both ends of the edge.
+    struct Side {
+      std::uint64_t key;       // (lower file vertex, higher)
+      std::uint32_t low, high;  // this face's corners at them
+    };
+    std::vector<Side> sides(nc);
+    for (std::size_t f = 0; f < t.face_count(); ++f) {
+      const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
+      for (std::uint32_t c = b; c < e; ++c) {
+        const std::uint32_t n = c + 1 == e ? b : c + 1;
+        const std::uint32_t u = corner_file[c], w = corner_file[n];
+        sides[c] = u < w ? Side{(std::uint64_t(u) << 32) | w, c, n}
+                         : Side{(std::uint64_t(w) << 32) | u, n, c};
+      }
+    }
+    std::sort(sides.begin(), sides.end(),
+              [](const Side& a, const Side& b) { return a.key < b.key; });
+    for (std::size_t i = 0; i < nc;) {
+      std::size_t j = i + 1;
+      while (j < nc && sides[j].key == sides[i].key) ++j;
+      // Every pair (quadratic in the faces on one edge: two, except on a non-manifold edge).
+      for (std::size_t a = i; a < j; ++a)
+        for (std::size_t b = a + 1; b < j; ++b) {
+          if (uf.find(sides[a].low) == uf.find(sides[b].low) &&
+              uf.find(sides[a].high) == uf.find(sides[b].high))
+            continue;
+          if (smooth(sides[a].low, sides[b].low)) {
+            uf.join(sides[a].low, sides[b].low);
+            uf.join(sides[a].high, sides[b].high);
+          }
+        }
+      i = j;
+    }
   }
   out.corner_slot.assign(nc, kNoCorner);
-  out.slot_vertex.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) out.slot_vertex[v] = std::uint32_t(v);
+  out.slot_vertex.resize(nfv);
+  for (std::size_t v = 0; v < nfv; ++v) out.slot_vertex[v] = std::uint32_t(v);
   std::vector<std::uint32_t> root_slot(nc, kNoCorner);
-  std::vector<char> vertex_used(nv, 0);
+  std::vector<char> vertex_used(nfv, 0);
   for (std::uint32_t c = 0; c < nc; ++c) {
     const std::uint32_t r = uf.find(c);
     if (root_slot[r] == kNoCorner) {
-      const std::uint32_t v = t.corner_vertex[c];
+      const std::uint32_t v = corner_file[c];
       if (!vertex_used[v]) {
         vertex_used[v] = 1;
         root_slot[r] = v;
@@ -287,6 +336,17 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   using Vec = V3<T>;
   const std::size_t nf = t.face_count(), nv = t.vertex_count();
   const bool creases = o.crease_angle_degrees < 180;
+  // Copies of file vertices (rare): sums are taken per file vertex, through each corner's
+  // file vertex. Without copies the corners' mesh vertices are the file's: nothing extra.
+  const bool copies = !t.file_vertex.empty();
+  const std::size_t nfv = t.file_vertex_count();
+  std::vector<std::uint32_t> corner_file;
+  if (copies) {
+    corner_file.resize(t.corner_vertex.size());
+    for (std::size_t c = 0; c < corner_file.size(); ++c)
+      corner_file[c] = t.file_vertex[t.corner_vertex[c]];
+  }
+  const std::uint32_t* file_of_corner = copies ? corner_file.data() : t.corner_vertex.data();
   assert(!creases || t.corner_across.size() == t.corner_vertex.size() ||
          !"compute_normals: creases need face_table(mesh, with_adjacency = true)");
   const bool want_area = o.weighting == VertexWeighting::area;
@@ -305,10 +365,12 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
       out.face[f] = cast<T>(g.n);
       if (want_area) area_w[f] = g.area_w;
     }
-    crease_slots(t, o.crease_angle_degrees, out);
+    crease_slots(t, file_of_corner, o.crease_angle_degrees, out);
   }
-  const std::size_t slots = creases ? out.slot_vertex.size() : nv;
-  const std::uint32_t* target = creases ? out.corner_slot.data() : t.corner_vertex.data();
+  // Without creases the sums are per file vertex (the mesh's vertices when there are no
+  // copies); the copies take their file vertex's normal at the end.
+  const std::size_t slots = creases ? out.slot_vertex.size() : nfv;
+  const std::uint32_t* target = creases ? out.corner_slot.data() : file_of_corner;
 
   // Per slot, in T: the weighted sum and the sum of |weights| (for the cancellation test).
   // Each face's contributions are computed in double and rounded once, when added.
@@ -475,6 +537,10 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
         }
       }
     }
+  }
+  if (copies && !creases) {
+    out.vertex.resize(nv);
+    for (std::size_t v = nfv; v < nv; ++v) out.vertex[v] = out.vertex[t.file_vertex[v]];
   }
 }
 

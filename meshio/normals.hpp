@@ -1,7 +1,7 @@
 #pragma once
 // Face and vertex normals on flat arrays taken from the mesh once (FaceTable).
 //
-// Definitions (../shared/scene-format.md, `normals`):
+// Definitions (`docs/scene-format.md`, `normals`):
 //   Newell  N = sum over the polygon's edges of p_i x p_(i+1) (twice the vector area; for a
 //           non-planar polygon the normal of its best-fit plane). Evaluated as the sum of the
 //           fan triangles (p0, p_i, p_(i+1)), each from its two shortest edges, in coordinates
@@ -11,7 +11,10 @@
 //   Both follow the right-hand rule: counter-clockwise seen from outside points outward.
 //   Face normal = N / |N|; a face with N = 0 (zero area) has the zero vector as its normal.
 //
-// Vertex normals average the unit face normals n_f around each vertex, weighted by
+// Vertex normals average the unit face normals n_f around each vertex of the FILE: every face
+// that names it, whatever the loader did to fit the face into OpenMesh (a copy made for a
+// refused face, LoadedMesh::file_vertex, is the same vertex; see FaceTable::file_vertex). They
+// are weighted by
 //   uniform  1;   area  the face's area |N_newell| / 2 (the whole polygon, for both methods);
 //   angle    the face's interior corner angle at the vertex, atan2(|e1 x e2|, e1 . e2), taken
 //            as 2 pi minus that at a reflex corner (e1 x e2 against the face normal);
@@ -22,10 +25,17 @@
 // face of non-zero weight (isolated, or only degenerate faces) gets the zero vector.
 // No NaN or infinity is ever produced: every output is a unit vector or exactly zero.
 //
+// Without creases a copy of a file vertex gets exactly that vertex's normal (the same bits).
+//
 // Creases: with crease_angle_degrees < 180, two faces sharing an edge whose normals differ by
-// more than that angle do not share normals along it; each vertex gets one normal per smooth
-// fan of corners (corners join only across shared edges; a degenerate face joins its
-// neighbours). The normals are then per "slot": corner_slot maps every face corner to one.
+// more than that angle do not share normals along it; each file vertex gets one normal per
+// group of its corners, two corners being in one group where their faces share an edge at
+// that vertex (in the file's topology: an edge is a pair of file vertices, so copies, a third
+// face on an edge and faces wound the other way all count) whose faces' normals differ by at
+// most the angle (a degenerate face joins its neighbours). A bowtie vertex gets one normal per
+// fan, even where the fans are coplanar. The normals are then per "slot": corner_slot maps
+// every face corner to one, and a copy and its original share a slot where their corners are
+// joined across a smooth edge of the file.
 //
 // Precision: the per-face arithmetic (edges, cross products, angles, weights) is always done
 // in double; T = float or double is the precision of the accumulation and of the results.
@@ -61,12 +71,29 @@ struct FaceTable {
   // the corner of the neighbouring face at c's vertex; kNoCorner on a boundary.
   std::vector<std::uint32_t> corner_across;
   double extent = 1;  // largest |coordinate difference| over the mesh; a scale, never 0
+  // Only for a mesh with copies of the file's vertices (built from a LoadedMesh): the file's
+  // index of every mesh vertex (LoadedMesh::file_vertex; mesh vertex i < file_vertices is
+  // the file's vertex i). Empty when every mesh vertex is the file's own: the identity, the
+  // common case, which costs nothing. Normals follow the file's vertices through it, and the
+  // crease test uses the file's edges (corner_across is the mesh's, and is not used then).
+  std::vector<std::uint32_t> file_vertex;
+  std::size_t file_vertices = 0;  // with file_vertex only
 
   std::size_t face_count() const { return face_start.empty() ? 0 : face_start.size() - 1; }
   std::size_t vertex_count() const { return points.size(); }
+  std::size_t file_vertex_count() const {
+    return file_vertex.empty() ? points.size() : file_vertices;
+  }
+  std::uint32_t file_vertex_of(std::uint32_t v) const {
+    return file_vertex.empty() ? v : file_vertex[v];
+  }
 };
 
+// The table of a bare mesh: every vertex is taken for a vertex of its own (no copies).
 FaceTable face_table(const Mesh& mesh, bool with_adjacency = false);
+// The table of a mesh read from a file: as above, plus FaceTable::file_vertex where the loader
+// made copies, so that normals follow the file's vertices. Use this one for a LoadedMesh.
+FaceTable face_table(const LoadedMesh& mesh, bool with_adjacency = false);
 
 struct NormalOptions {
   FaceNormalMethod face = FaceNormalMethod::newell;
@@ -81,10 +108,15 @@ template <class T>
 struct Normals {
   using Vec = OpenMesh::VectorT<T, 3>;
   std::vector<Vec> face;    // per face, unit or zero
-  std::vector<Vec> vertex;  // per slot; without creases one per mesh vertex (slot = vertex)
-  // With creases only (else empty): slot of each corner, and mesh vertex of each slot. Slots
-  // 0..n_vertices-1 are each vertex's first fan, so vertices keep their order; the extra
-  // fans of crease vertices follow.
+  // Per slot. Without creases one per mesh vertex (slot = vertex), a copy of a file vertex
+  // holding that vertex's normal.
+  std::vector<Vec> vertex;
+  // With creases only (else empty): slot of each corner, and a mesh vertex of each slot. A
+  // slot is one group of the corners of one file vertex (its copies' corners included).
+  // Slots 0..F-1 (F = FaceTable::file_vertex_count(), n_vertices without copies) are each file
+  // vertex's first group, so vertices keep the file's order, and slot_vertex[s] = s there;
+  // the other groups of crease-split vertices follow, slot_vertex naming their file vertex
+  // (mesh vertex f < F is the file's vertex f, at the same position as its copies).
   std::vector<std::uint32_t> corner_slot;
   std::vector<std::uint32_t> slot_vertex;
 

@@ -1,9 +1,14 @@
 // Face and vertex normals on hard cases, against exact normals: by hand where the case is
 // simple, else computed in long double from the very double coordinates the code sees.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +18,7 @@
 
 #include "meshio/generators.hpp"
 #include "meshio/normals.hpp"
+#include "meshio/read.hpp"
 
 using namespace meshlit;
 
@@ -550,5 +556,423 @@ TEST(VertexNormals, triangleAngleShortcutMatchesDirectAngles) {
     }
     const Vec3d ws{double(sum[0]), double(sum[1]), double(sum[2])};
     EXPECT_LE(angle(n.vertex[v], ws.normalized()), 1e-13) << "vertex " << v;
+  }
+}
+
+// ------------------------------------------------------------- normals follow the file's vertices
+//
+// The contract (`normals.vertex`): "the faces around a vertex" are all the faces that name that
+// vertex of the file, whatever the reader does to fit them into a mesh (copies share its
+// normal); with creases, corners are grouped across the file's edges. The files below make the
+// loader copy vertices (OpenMesh refuses some faces); every expectation is computed here from
+// the file's own v and f lines, read by hand, never by meshlit's reader or normals.
+
+namespace {
+
+struct FileData {
+  std::vector<Vec3d> points;
+  std::vector<std::vector<std::uint32_t>> faces;  // 0-based file indices
+};
+
+// `v x y z` and `f a b c ...` (1-based, plain indices) lines of an OBJ; nothing else is used.
+FileData obj_by_hand(const std::string& path) {
+  FileData d;
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if (tag == "v") {
+      double x, y, z;
+      s >> x >> y >> z;
+      d.points.emplace_back(x, y, z);
+    } else if (tag == "f") {
+      d.faces.emplace_back();
+      for (long i; s >> i;) d.faces.back().push_back(std::uint32_t(i - 1));
+    }
+  }
+  return d;
+}
+
+std::string test_file(const std::string& name) {
+  return std::string(MESHLIT_TEST_DATA) + "/" + name;
+}
+
+// The textbook Newell sum, sum of p_i x p_(i+1) (the test files' faces are small and exact).
+Vec3d textbook_newell(const std::vector<Vec3d>& p, const std::vector<std::uint32_t>& f) {
+  Vec3d n(0);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    n += OpenMesh::cross(p[f[i]], p[f[(i + 1) % f.size()]]);
+  return n;
+}
+
+// What the contract says vertex v's normal is: the weighted sum over every face naming v in
+// the file (its unit normal, right-hand rule, so a reversed face adds its inward normal),
+// normalized. Weights by the definitions: 1, area, corner angle, or Max's (e1 x e2) /
+// (|e1|^2 |e2|^2). Only faces in `only` when given (a crease group).
+Vec3d contract_normal(const FileData& d, std::uint32_t v, VertexWeighting w,
+                      const std::vector<std::size_t>* only = nullptr) {
+  Vec3d sum(0);
+  for (std::size_t fi = 0; fi < d.faces.size(); ++fi) {
+    if (only && std::find(only->begin(), only->end(), fi) == only->end()) continue;
+    const auto& f = d.faces[fi];
+    const auto at = std::find(f.begin(), f.end(), v);
+    if (at == f.end()) continue;
+    const std::size_t k = std::size_t(at - f.begin()), m = f.size();
+    const Vec3d N = textbook_newell(d.points, f), n = N.normalized();
+    const Vec3d e1 = d.points[f[(k + 1) % m]] - d.points[v];
+    const Vec3d e2 = d.points[f[(k + m - 1) % m]] - d.points[v];
+    switch (w) {
+      case VertexWeighting::uniform:
+        sum += n;
+        break;
+      case VertexWeighting::area:
+        sum += n * (N.norm() / 2);
+        break;
+      case VertexWeighting::angle:
+        sum += n * std::atan2(OpenMesh::cross(e1, e2).norm(), OpenMesh::dot(e1, e2));
+        break;
+      case VertexWeighting::max:
+        sum += OpenMesh::cross(e1, e2) / (e1.sqrnorm() * e2.sqrnorm());
+        break;
+    }
+  }
+  return sum.normalized();
+}
+
+template <class T>
+Vec3d as_d(const OpenMesh::VectorT<T, 3>& v) {
+  return Vec3d(double(v[0]), double(v[1]), double(v[2]));
+}
+
+struct CopiesCase {
+  std::string name;
+  std::string file;
+  std::size_t copies;  // vertices the loader adds: the case must exercise them
+};
+void PrintTo(const CopiesCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
+const CopiesCase kCopies[] = {
+    {"cubeInconsistentWinding", "fix_cube_inconsistent_winding.obj", 5},
+    {"nonManifoldEdge", "fix_nonmanifold_edge.obj", 1},
+    {"flippedTetrahedron", "fix_flipped_tetra.obj", 2},
+    {"flippedStrip", "fix_flipped_strip.obj", 1},
+};
+
+class CopiesFollowTheFile : public ::testing::TestWithParam<CopiesCase> {};
+
+}  // namespace
+
+// No creases: every weighting, float and double, one and two threads. A copy has exactly
+// (bit for bit) its file vertex's normal, and that is the contract's normal from the file.
+TEST_P(CopiesFollowTheFile, everyCopyHasItsFileVertexNormal) {
+  const CopiesCase& c = GetParam();
+  const FileData d = obj_by_hand(test_file(c.file));
+  const LoadedMesh m = read_mesh_file(test_file(c.file));
+  ASSERT_EQ(m.file_vertex_count, d.points.size());
+  ASSERT_EQ(m.mesh.n_vertices(), d.points.size() + c.copies) << "the case makes copies";
+  const FaceTable t = face_table(m);
+  for (VertexWeighting w : kAllWeights)
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(std::string(to_string(w)) + " threads " + std::to_string(threads));
+      Normals<double> nd;
+      Normals<float> nf;
+      compute_normals(t, NormalOptions{FaceNormalMethod::newell, w, 180, threads}, nd);
+      compute_normals(t, NormalOptions{FaceNormalMethod::newell, w, 180, threads}, nf);
+      ASSERT_EQ(nd.vertex.size(), m.mesh.n_vertices());  // per mesh vertex, as before
+      ASSERT_EQ(nf.vertex.size(), m.mesh.n_vertices());
+      for (std::size_t v = 0; v < m.mesh.n_vertices(); ++v) {
+        const std::uint32_t fv = m.file_vertex[v];
+        const Vec3d want = contract_normal(d, fv, w);
+        EXPECT_LE(angle(nd.vertex[v], want), 1e-15) << "mesh vertex " << v << " file " << fv;
+        EXPECT_LE(angle(as_d(nf.vertex[v]), want), 3e-7) << "mesh vertex " << v;
+        EXPECT_EQ(nd.vertex[v], nd.vertex[fv]) << "copy " << v << " of " << fv;
+        EXPECT_EQ(nf.vertex[v], nf.vertex[fv]) << "copy " << v << " of " << fv;
+      }
+    }
+}
+
+// Creases at 100 degrees: some edges of these files are smooth and some are creases (a face
+// reversed against its neighbour in one plane is 180 degrees from it). The groups are worked
+// out here from the file's faces, and a copy's corners must share its original's slot across
+// every smooth edge of the file.
+TEST_P(CopiesFollowTheFile, smoothFileEdgesJoinCopiesWithTheirOriginal) {
+  const CopiesCase& c = GetParam();
+  const FileData d = obj_by_hand(test_file(c.file));
+  const LoadedMesh m = read_mesh_file(test_file(c.file));
+  const FaceTable t = face_table(m, true);
+  for (VertexWeighting w : kAllWeights) {
+    SCOPED_TRACE(to_string(w));
+    Normals<double> n;
+    compute_normals(t, NormalOptions{FaceNormalMethod::newell, w, 100}, n);
+    // The groups by hand: faces at a file vertex joined where they share a file edge there
+    // and their normals are within 100 degrees.
+    for (std::size_t f = 0; f < t.face_count(); ++f)
+      for (std::uint32_t k = t.face_start[f]; k < t.face_start[f + 1]; ++k) {
+        const std::uint32_t fv = m.file_vertex[t.corner_vertex[k]];
+        std::vector<std::size_t> group = {f};
+        for (bool grew = true; grew;) {
+          grew = false;
+          for (std::size_t g = 0; g < d.faces.size(); ++g) {
+            const auto& fg = d.faces[g];
+            if (std::find(group.begin(), group.end(), g) != group.end() ||
+                std::find(fg.begin(), fg.end(), fv) == fg.end())
+              continue;
+            for (std::size_t h : group) {
+              const auto& fh = d.faces[h];
+              // an edge at fv: a vertex next to fv in both faces
+              bool share = false;
+              for (std::size_t i = 0; i < fg.size(); ++i)
+                for (std::size_t j = 0; j < fh.size(); ++j)
+                  if (fg[i] == fv && fh[j] == fv)
+                    for (std::uint32_t a : {fg[(i + 1) % fg.size()], fg[(i + fg.size() - 1) % fg.size()]})
+                      for (std::uint32_t b : {fh[(j + 1) % fh.size()], fh[(j + fh.size() - 1) % fh.size()]})
+                        share = share || a == b;
+              const Vec3d ng = textbook_newell(d.points, fg).normalized();
+              const Vec3d nh = textbook_newell(d.points, fh).normalized();
+              if (share && OpenMesh::dot(ng, nh) >= std::cos(100 * M_PI / 180)) {
+                group.push_back(g);
+                grew = true;
+                break;
+              }
+            }
+          }
+        }
+        EXPECT_LE(angle(n.vertex[n.slot_of_corner(t, k)], contract_normal(d, fv, w, &group)),
+                  1e-15)
+            << "face " << f << " file vertex " << fv;
+        // Corners of one group share a slot, whichever mesh vertex (copy or not) they are on.
+        for (std::size_t g : group)
+          for (std::uint32_t k2 = t.face_start[g]; k2 < t.face_start[g + 1]; ++k2)
+            if (m.file_vertex[t.corner_vertex[k2]] == fv) {
+              EXPECT_EQ(n.slot_of_corner(t, k2), n.slot_of_corner(t, k))
+                  << "faces " << f << " and " << g << " at file vertex " << fv;
+            }
+      }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, CopiesFollowTheFile, ::testing::ValuesIn(kCopies),
+                         [](const ::testing::TestParamInfo<CopiesCase>& info) {
+                           return info.param.name;
+                         });
+
+// The box of fix_cube_inconsistent_winding.obj against the same box wound consistently: a
+// reversed face adds its inward normal (right-hand rule), so a corner touching one differs
+// from the consistent box by exactly that sign; the two corners touching no reversed face
+// (file vertices 0 and 2) are the same. By hand, uniform weights: the consistent box's corner
+// normals are (+-1, +-1, +-1)/sqrt 3 outward; reversing +z and +x flips those components.
+TEST(FileVertexNormals, cubeInconsistentWindingAgainstTheConsistentCube) {
+  const FileData d = obj_by_hand(test_file("fix_cube_inconsistent_winding.obj"));
+  ASSERT_EQ(d.points.size(), 8u);
+  ASSERT_EQ(d.faces.size(), 6u);
+  FileData consistent = d;
+  const std::size_t reversed[] = {1, 5};  // lines 14 and 18: +z and +x
+  for (std::size_t f : reversed)
+    std::reverse(consistent.faces[f].begin() + 1, consistent.faces[f].end());
+  std::vector<std::array<double, 3>> pts;
+  for (const Vec3d& p : d.points) pts.push_back({p[0], p[1], p[2]});
+  std::vector<std::vector<int>> fixed;
+  for (const auto& f : consistent.faces) fixed.emplace_back(f.begin(), f.end());
+  const LoadedMesh good = mesh_from_polygons(pts, fixed, "consistent box");
+  const LoadedMesh bad = read_mesh_file(test_file("fix_cube_inconsistent_winding.obj"));
+  ASSERT_EQ(good.mesh.n_vertices(), 8u) << "the consistent box needs no copies";
+  ASSERT_GT(bad.mesh.n_vertices(), 8u);
+  const FaceTable tg = face_table(good), tb = face_table(bad);
+  // The box's centre is (0.5, 1, 2): outward is the sign of each coordinate against it.
+  const Vec3d centre(0.5, 1, 2);
+  for (VertexWeighting w : kAllWeights) {
+    SCOPED_TRACE(to_string(w));
+    Normals<double> ng, nb;
+    compute_normals(tg, NormalOptions{FaceNormalMethod::newell, w}, ng);
+    compute_normals(tb, NormalOptions{FaceNormalMethod::newell, w}, nb);
+    for (std::uint32_t v = 0; v < 8; ++v) {
+      SCOPED_TRACE("file vertex " + std::to_string(v));
+      // The same weighted sums by hand over the consistent box's outward faces, with the sign
+      // of each face as the file winds it.
+      Vec3d want_good(0), want_bad(0);
+      for (std::size_t f = 0; f < 6; ++f) {
+        const auto& face = consistent.faces[f];
+        if (std::find(face.begin(), face.end(), v) == face.end()) continue;
+        const std::vector<std::size_t> one = {f};
+        const Vec3d part = contract_normal(consistent, v, w, &one);
+        // each side is a rectangle: every weight here is the same positive number per face,
+        // so the normalized sum of the parts scaled by that weight is the contract's
+        const Vec3d e = consistent.points[face[1]] - consistent.points[face[0]];
+        const Vec3d g = consistent.points[face[3]] - consistent.points[face[0]];
+        const double area = e.norm() * g.norm();
+        const double weight = w == VertexWeighting::uniform ? 1
+                              : w == VertexWeighting::area  ? area
+                              : w == VertexWeighting::angle ? M_PI / 2
+                                                            : 1 / area;
+        const bool is_reversed = f == reversed[0] || f == reversed[1];
+        want_good += part * weight;
+        want_bad += part * (is_reversed ? -weight : weight);
+      }
+      EXPECT_LE(angle(ng.vertex[v], want_good.normalized()), 1e-15);
+      EXPECT_LE(angle(nb.vertex[v], want_bad.normalized()), 1e-15);
+      EXPECT_LE(angle(nb.vertex[v], contract_normal(d, v, w)), 1e-15);
+      if (w == VertexWeighting::uniform) {  // the hand values
+        Vec3d out(d.points[v][0] > centre[0] ? 1 : -1, d.points[v][1] > centre[1] ? 1 : -1,
+                  d.points[v][2] > centre[2] ? 1 : -1);
+        EXPECT_LE(angle(ng.vertex[v], out / std::sqrt(3.0)), 1e-15);
+        Vec3d flipped = out;
+        if (out[2] > 0) flipped[2] = -1;  // on the reversed +z face
+        if (out[0] > 0) flipped[0] = -1;  // on the reversed +x face
+        EXPECT_LE(angle(nb.vertex[v], flipped / std::sqrt(3.0)), 1e-15);
+      }
+      const bool touches_reversed = d.points[v][0] > centre[0] || d.points[v][2] > centre[2];
+      if (touches_reversed)
+        EXPECT_GT(angle(nb.vertex[v], ng.vertex[v]), 0.1);
+      else
+        EXPECT_LE(angle(nb.vertex[v], ng.vertex[v]), 1e-15);
+    }
+    // Every copy the loader made carries its file vertex's normal.
+    for (std::size_t v = 8; v < bad.mesh.n_vertices(); ++v)
+      EXPECT_EQ(nb.vertex[v], nb.vertex[bad.file_vertex[v]]) << "copy " << v;
+  }
+}
+
+// Creases at 60 degrees on the inconsistent box: every edge is 90 degrees (a reversed face's
+// inward normal is still perpendicular to its neighbours'), so every corner is its own group:
+// 8 x 3 = 24 slots, the file's 8 first, each with its face's normal as the file winds it.
+TEST(FileVertexNormals, cubeInconsistentWindingCreasedAt60) {
+  const FileData d = obj_by_hand(test_file("fix_cube_inconsistent_winding.obj"));
+  const LoadedMesh m = read_mesh_file(test_file("fix_cube_inconsistent_winding.obj"));
+  const FaceTable t = face_table(m, true);
+  Normals<double> n;
+  compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::angle, 60}, n);
+  EXPECT_EQ(n.vertex.size(), 24u);
+  ASSERT_EQ(n.slot_vertex.size(), n.vertex.size());
+  std::vector<std::uint32_t> seen;
+  for (std::size_t f = 0; f < t.face_count(); ++f)
+    for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c) {
+      const std::uint32_t s = n.corner_slot[c];
+      EXPECT_LE(angle(n.vertex[s], textbook_newell(d.points, d.faces[f])), 1e-15) << "face " << f;
+      EXPECT_EQ(n.slot_vertex[s], m.file_vertex[t.corner_vertex[c]]) << "a file vertex";
+      EXPECT_EQ(std::count(seen.begin(), seen.end(), s), 0) << "slot " << s << " twice";
+      seen.push_back(s);
+    }
+  for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(n.slot_vertex[v], v);  // the file's order
+}
+
+// A box of triangles (each side split along a diagonal), two sides wound the other way, and
+// creases at 60 degrees: the diagonal inside a side is flat and smooth, the box's edges are
+// creases. Each corner of the box gets one normal per side, 24 in all, and the corners of the
+// side's two triangles share it even where the loader put them on a copy and on the original.
+TEST(FileVertexNormals, creasedTriangleBoxSplitsCopiesOnlyAlongCreases) {
+  std::vector<std::array<double, 3>> pts;
+  for (int i = 0; i < 8; ++i) pts.push_back({i & 1 ? 1.0 : 0.0, i & 2 ? 2.0 : 0.0, i & 4 ? 3.0 : 0.0});
+  // sides outward: -z +z -y +y -x +x; the +z and +x sides reversed
+  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const bool reversed[6] = {false, true, false, false, false, true};
+  std::vector<std::vector<int>> faces;
+  std::vector<int> side_of;
+  std::vector<Vec3d> side_normal(6);
+  for (int s = 0; s < 6; ++s) {
+    std::vector<int> quad(q[s], q[s] + 4);
+    if (reversed[s]) std::reverse(quad.begin(), quad.end());
+    faces.push_back({quad[0], quad[1], quad[2]});
+    faces.push_back({quad[0], quad[2], quad[3]});
+    side_of.push_back(s);
+    side_of.push_back(s);
+    // by hand: the side's axis, negated where reversed
+    const Vec3d axis[6] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {-1, 0, 0}, {1, 0, 0}};
+    side_normal[std::size_t(s)] = reversed[s] ? -axis[s] : axis[s];
+  }
+  const LoadedMesh m = mesh_from_polygons(pts, faces, "creased box");
+  ASSERT_GT(m.mesh.n_vertices(), 8u) << "the reversed sides need copies";
+  const FaceTable t = face_table(m, true);
+  for (VertexWeighting w : kAllWeights) {
+    SCOPED_TRACE(to_string(w));
+    Normals<double> n;
+    compute_normals(t, NormalOptions{FaceNormalMethod::newell, w, 60}, n);
+    EXPECT_EQ(n.vertex.size(), 24u);
+    std::map<std::pair<std::uint32_t, int>, std::uint32_t> slot_of;  // (file vertex, side)
+    std::size_t joined_across_copy = 0;
+    std::map<std::pair<std::uint32_t, int>, std::uint32_t> mesh_vertex_of;
+    for (std::size_t f = 0; f < t.face_count(); ++f)
+      for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c) {
+        const std::uint32_t fv = m.file_vertex[t.corner_vertex[c]];
+        const auto key = std::make_pair(fv, side_of[f]);
+        const std::uint32_t s = n.corner_slot[c];
+        EXPECT_LE(angle(n.vertex[s], side_normal[std::size_t(side_of[f])]), 1e-15);
+        if (slot_of.count(key)) {
+          EXPECT_EQ(slot_of[key], s) << "file vertex " << fv << " side " << side_of[f];
+          if (mesh_vertex_of[key] != t.corner_vertex[c]) ++joined_across_copy;
+        } else {
+          slot_of[key] = s;
+          mesh_vertex_of[key] = t.corner_vertex[c];
+        }
+      }
+    EXPECT_EQ(slot_of.size(), 24u);
+    std::set<std::uint32_t> distinct;
+    for (const auto& kv : slot_of) distinct.insert(kv.second);
+    EXPECT_EQ(distinct.size(), 24u) << "one slot per corner of the box and side";
+    EXPECT_GT(joined_across_copy, 0u) << "a copy and its original share a slot somewhere";
+  }
+}
+
+// The bowtie: two fans meet at file vertex 0 (coplanar, both +z, by hand). Without creases it
+// has one normal; with creases each fan gets its own slot, even at 179 degrees, because the
+// fans share no edge.
+TEST(FileVertexNormals, bowtieGetsOneNormalPerFanWithCreases) {
+  const LoadedMesh m = read_mesh_file(test_file("ok_bowtie.obj"));
+  const FaceTable t = face_table(m, true);
+  const std::uint32_t c0 = t.face_start[0], c1 = t.face_start[1];  // both at vertex 0
+  ASSERT_EQ(t.corner_vertex[c0], 0u);
+  ASSERT_EQ(t.corner_vertex[c1], 0u);
+  for (VertexWeighting w : kAllWeights) {
+    SCOPED_TRACE(to_string(w));
+    Normals<double> smooth;
+    compute_normals(t, NormalOptions{FaceNormalMethod::newell, w}, smooth);
+    EXPECT_EQ(smooth.vertex.size(), 5u);
+    EXPECT_LE(angle(smooth.vertex[0], Vec3d(0, 0, 1)), 1e-15);
+    for (double crease : {60.0, 179.0}) {
+      Normals<double> n;
+      compute_normals(t, NormalOptions{FaceNormalMethod::newell, w, crease}, n);
+      EXPECT_EQ(n.vertex.size(), 6u) << "crease " << crease;
+      EXPECT_NE(n.corner_slot[c0], n.corner_slot[c1]) << "crease " << crease;
+      EXPECT_EQ(n.slot_vertex[n.corner_slot[c1]], 0u);
+      EXPECT_LE(angle(n.vertex[n.corner_slot[c0]], Vec3d(0, 0, 1)), 1e-15);
+      EXPECT_LE(angle(n.vertex[n.corner_slot[c1]], Vec3d(0, 0, 1)), 1e-15);
+    }
+  }
+}
+
+// The non-manifold edge: three triangles on the file's edge 0-1, faces 0 and 1 in the plane
+// z = 0 (+z), face 2 standing up (-y), on a copy of vertex 0. By hand, uniform: vertex 0 and
+// its copy (0, -1, 2)/sqrt 5. Creases at 60: faces 0 and 1 join across the edge, face 2 does
+// not, at vertex 0 (copy) and at vertex 1 (no copy) alike: 7 slots.
+TEST(FileVertexNormals, nonManifoldEdgeByHand) {
+  const LoadedMesh m = read_mesh_file(test_file("fix_nonmanifold_edge.obj"));
+  ASSERT_EQ(m.mesh.n_vertices(), 6u);
+  ASSERT_EQ(m.file_vertex[5], 0u);
+  const FaceTable t = face_table(m, true);
+  Normals<double> n;
+  compute_normals(t, NormalOptions{}, n);
+  EXPECT_LE(angle(n.vertex[0], Vec3d(0, -1, 2) / std::sqrt(5.0)), 1e-15);
+  EXPECT_EQ(n.vertex[5], n.vertex[0]);
+  EXPECT_LE(angle(n.vertex[1], Vec3d(0, -1, 2) / std::sqrt(5.0)), 1e-15);
+  compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::uniform, 60}, n);
+  EXPECT_EQ(n.vertex.size(), 7u);
+  // corners: face f's corner at file vertex v
+  auto corner = [&](std::size_t f, std::uint32_t v) {
+    for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c)
+      if (m.file_vertex[t.corner_vertex[c]] == v) return c;
+    ADD_FAILURE() << "face " << f << " has no vertex " << v;
+    return t.face_start[f];
+  };
+  for (std::uint32_t v : {0u, 1u}) {
+    SCOPED_TRACE("file vertex " + std::to_string(v));
+    EXPECT_EQ(n.corner_slot[corner(0, v)], n.corner_slot[corner(1, v)]);
+    EXPECT_NE(n.corner_slot[corner(0, v)], n.corner_slot[corner(2, v)]);
+    EXPECT_LE(angle(n.vertex[n.corner_slot[corner(0, v)]], Vec3d(0, 0, 1)), 1e-15);
+    EXPECT_LE(angle(n.vertex[n.corner_slot[corner(2, v)]], Vec3d(0, -1, 0)), 1e-15);
   }
 }
