@@ -8,7 +8,7 @@ target_compile_definitions(meshio_tests PRIVATE
   MESHLIT_SAMPLE_DATA="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(meshio_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-add_executable(lighting_tests scene_test.cpp model_test.cpp)
+add_executable(lighting_tests scene_test.cpp model_test.cpp camera_unit_test.cpp)
 target_link_libraries(lighting_tests PRIVATE meshlit::lighting GTest::gtest_main meshlit_warnings)
 # docs/scene.schema.json against the scene reader (keys, defaults, examples), and against data/scenes.
 target_sources(lighting_tests PRIVATE schema_agreement_test.cpp)
@@ -135,3 +135,36 @@ add_test(NAME catalogue_isCurrent COMMAND sh -c "${PROJECT_SOURCE_DIR}/scripts/b
 set_tests_properties(catalogue_isCurrent PROPERTIES LABELS cli)
 add_test(NAME info_vtpNotXmlOneLine COMMAND ${expect} 3 "VTK could not read it" $<TARGET_FILE:meshlit-info> ${td}/bad_not_xml.vtp)
 set_tests_properties(info_vtpNotXmlOneLine PROPERTIES LABELS cli)
+
+# The camera from the command line (issue 9): what a user types, the exit codes, and the
+# reported bug itself: a scene's view_angle changes the picture.
+set(cube ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj)
+add_test(NAME shot_viewAngleChangesThePicture COMMAND sh -c "\
+  for a in 10 35; do printf '{\"camera\": {\"position\": [0, 0, 5], \"view_angle\": %s}}' $a > ${out}/va$a.json && \
+  env -u DISPLAY ${shot} ${cube} --scene ${out}/va$a.json --size 64x48 -o ${out}/va$a.png || exit 1; done; \
+  ! cmp -s ${out}/va10.png ${out}/va35.png")
+add_test(NAME shot_zUpFramedFromTheFront COMMAND ${expect} 0 "" env -u DISPLAY ${shot} ${cube}
+  --scene ${td}/ok_view_up_z.json --size 64x48 -o ${out}/zup.png)
+add_test(NAME shot_everyViewAndUpFlag COMMAND sh -c "\
+  for v in front back left right top bottom iso; do for u in +X -Y +Z 1,2,3; do \
+  env -u DISPLAY ${shot} ${cube} --up $u --view $v --azimuth 20 --elevation -30 --zoom 1.5 --size 32x24 -o ${out}/v.png || exit 1; \
+  done; done")
+add_test(NAME shot_badUpAxis COMMAND ${expect} 2 "--up: expected" ${shot} ${cube} --up +W -o ${out}/x.png)
+add_test(NAME shot_zeroUpVector COMMAND ${expect} 2 "--up: expected" ${shot} ${cube} --up 0,0,0 -o ${out}/x.png)
+add_test(NAME shot_badView COMMAND ${expect} 2 "--view" ${shot} ${cube} --view side -o ${out}/x.png)
+add_test(NAME shot_zoomNotPositive COMMAND ${expect} 2 "--zoom: expected a number > 0" ${shot} ${cube} --zoom -1 -o ${out}/x.png)
+add_test(NAME shot_elevationNotFinite COMMAND ${expect} 2 "--elevation: expected a finite" ${shot} ${cube} --elevation inf -o ${out}/x.png)
+add_test(NAME shot_cameraErrorNamesTheScene COMMAND ${expect} 3 "bad_view_up_framed.json:camera.view_up: view_up is parallel" ${shot} ${cube}
+  --scene ${td}/bad_view_up_framed.json -o ${out}/x.png)
+# -o names the format: .jpg writes a JPEG (its first bytes FF D8 FF), anything else is refused.
+add_test(NAME shot_jpegOutput COMMAND sh -c "rm -f ${out}/cube.jpg && env -u DISPLAY ${shot} ${cube} --size 64x48 -o ${out}/cube.jpg && test \"$(od -An -tx1 -N3 ${out}/cube.jpg | tr -d ' ')\" = ffd8ff")
+add_test(NAME shot_pngIsPng COMMAND sh -c "env -u DISPLAY ${shot} ${cube} --size 64x48 -o ${out}/cube.PNG && test \"$(od -An -c -j1 -N3 ${out}/cube.PNG | tr -d ' ')\" = PNG")
+add_test(NAME shot_otherImageExtensionRefused COMMAND ${expect} 2 "must end in .png, .jpg or .jpeg" ${shot} ${cube} -o ${out}/x.bmp)
+set_tests_properties(shot_viewAngleChangesThePicture shot_zUpFramedFromTheFront shot_everyViewAndUpFlag
+  shot_badUpAxis shot_zeroUpVector shot_badView shot_zoomNotPositive shot_elevationNotFinite
+  shot_cameraErrorNamesTheScene shot_jpegOutput shot_pngIsPng shot_otherImageExtensionRefused PROPERTIES LABELS "cli;osmesa")
+add_test(NAME app_badZoom COMMAND ${expect} 2 "--zoom: expected a number" $<TARGET_FILE:meshlit> --zoom 2x ${cube})
+add_test(NAME app_badUp COMMAND ${expect} 2 "--up: expected" $<TARGET_FILE:meshlit> --up Q ${cube})
+add_test(NAME app_screenshotWithCameraFlags COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:meshlit>
+  --screenshot ${CMAKE_CURRENT_BINARY_DIR}/app-top.png --size 160x120 --up +Z --view top --zoom 1.2 ${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj)
+set_tests_properties(app_badZoom app_badUp app_screenshotWithCameraFlags PROPERTIES LABELS app ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}")

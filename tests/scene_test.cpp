@@ -113,7 +113,8 @@ TEST(SceneRead, theContractsExampleReadsAsWritten) {
 
 TEST(SceneRead, savedSceneReadsBackIdentically) {
   const std::string text = R"({"mesh": "m.obj", "size": [3, 5], "background": [0.1, 0.25, 1],
-    "camera": {"position": [0.1, 0.2, 5.000000000000001], "view_angle": 12.5},
+    "camera": {"position": [0.1, 0.2, 5.000000000000001], "view_angle": 12.5, "view": "iso",
+               "azimuth": -33.25, "elevation": 1e-3, "zoom": 1.75},
     "transform": [{"rotate": [33.3, 0, 1, 1]}, {"scale": [1, -2, 3]}], "shading": "flat",
     "lights": [{"position": [1e-7, 2, 3, 0.5], "spot": {"cutoff": 89.9999}}, {}],
     "material": {"emissive": [0.1, 0.2, 0.3, 0.4]}, "back_material": {"shininess": 3}})";
@@ -126,6 +127,10 @@ TEST(SceneRead, savedSceneReadsBackIdentically) {
   EXPECT_EQ(*b.material.emissive, Rgba(0.1, 0.2, 0.3, 0.4));
   EXPECT_FALSE(b.material.diffuse);
   EXPECT_FALSE(b.camera.focal_point);
+  EXPECT_EQ(b.camera.view, Camera::View::iso);
+  EXPECT_EQ(b.camera.azimuth_degrees, -33.25);
+  EXPECT_EQ(b.camera.elevation_degrees, 1e-3);
+  EXPECT_EQ(b.camera.zoom, 1.75);
 }
 
 struct BadScene {
@@ -159,6 +164,11 @@ const BadScene kBadScenes[] = {
      R"({"camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 0, 2]}})",
      "camera.view_up", "not parallel"},
     {"viewUpZero", R"({"camera": {"view_up": [0, 0, 0]}})", "camera.view_up", "non-zero"},
+    {"viewUnknown", R"({"camera": {"view": "side"}})", "camera.view", "\"front\" or \"back\""},
+    {"zoomZero", R"({"camera": {"zoom": 0}})", "camera.zoom", "> 0"},
+    {"zoomNegative", R"({"camera": {"zoom": -2}})", "camera.zoom", "> 0"},
+    {"azimuthString", R"({"camera": {"azimuth": "left"}})", "camera.azimuth", "a number"},
+    {"elevationNull", R"({"camera": {"elevation": null}})", "camera.elevation", "a number"},
     {"cameraAtFocalPoint", R"({"camera": {"position": [1, 1, 1], "focal_point": [1, 1, 1]}})",
      "camera.focal_point", "away from"},
     {"transformTwoKeys", R"({"transform": [{"rotate": [1, 0, 0, 1], "scale": [1, 1, 1]}]})",
