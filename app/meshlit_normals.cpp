@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
       "Computes face and vertex normals and writes the mesh with them.\n"
       "OBJ: positions %.17g, vn to 9 digits, f v//vn per corner. PLY: binary, nx ny nz\n"
       "per vertex, crease vertices split (extra copies after the file's vertices).\n"
-      "Vertices keep the file's order. Exit codes: 0 ok, 2 usage, 3 bad input.",
+      "The file's vertices and faces are kept, in its order, even where the loader had to\n"
+      "copy vertices for OpenMesh. Exit codes: 0 ok, 2 usage, 3 bad input.",
       "meshlit-normals"};
   std::string in, out, face = "newell", vertex = "uniform";
   double crease = 180;
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     parse(vertex, o.weighting);
     o.crease_angle_degrees = crease;
     const LoadedMesh m = read_mesh_file(in);
-    const FaceTable t = face_table(m.mesh, crease < 180);
+    const FaceTable t = face_table(m, crease < 180);
     Normals<double> n;
     compute_normals(t, o, n);
     write_mesh_file(out, m, t, &n);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -50,20 +51,43 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-void write_obj(std::FILE* f, const LoadedMesh& m, const FaceTable& t, const Normals<double>* n) {
+// The vertices a file is written with: the file's own (LoadedMesh::file_vertex_count of them,
+// in its order; the loader's copies are written as the vertex they copy), then, where normals
+// with creases are written, one more per extra group of a crease-split vertex (the slots past
+// the file's vertices, normals.hpp).
+struct OutVertices {
+  const LoadedMesh& m;
+  const FaceTable& t;
+  const Normals<double>* n;  // null: no normals written
+
+  bool by_slot() const { return n && !n->corner_slot.empty(); }
+  std::size_t count() const { return by_slot() ? n->vertex.size() : m.file_vertex_count; }
+  std::uint32_t of_corner(std::size_t c) const {
+    return by_slot() ? n->corner_slot[c] : m.file_vertex[t.corner_vertex[c]];
+  }
+  const Vec3d& point(std::size_t i) const { return t.points[by_slot() ? n->slot_vertex[i] : i]; }
+  const Vec3d& normal(std::size_t i) const { return n->vertex[i]; }  // file vertex i's, or slot i's
+};
+
+void write_obj(std::FILE* f, const OutVertices& out) {
+  const LoadedMesh& m = out.m;
+  const FaceTable& t = out.t;
   std::fprintf(f, "# written by meshlit\n");
   for (std::size_t v = 0; v < m.file_vertex_count; ++v) {
     const Vec3d& p = t.points[v];
     std::fprintf(f, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
   }
-  if (n)
-    for (const Vec3d& vn : n->vertex) std::fprintf(f, "vn %.9g %.9g %.9g\n", vn[0], vn[1], vn[2]);
+  if (out.n)
+    for (std::size_t i = 0; i < out.count(); ++i) {
+      const Vec3d& vn = out.normal(i);
+      std::fprintf(f, "vn %.9g %.9g %.9g\n", vn[0], vn[1], vn[2]);
+    }
   for (std::size_t face = 0; face < t.face_count(); ++face) {
     std::fputc('f', f);
     for (std::uint32_t c = t.face_start[face]; c < t.face_start[face + 1]; ++c) {
       const unsigned long v = m.file_vertex[t.corner_vertex[c]] + 1ul;
-      if (n)
-        std::fprintf(f, " %lu//%lu", v, static_cast<unsigned long>(n->slot_of_corner(t, c)) + 1);
+      if (out.n)
+        std::fprintf(f, " %lu//%lu", v, static_cast<unsigned long>(out.of_corner(c)) + 1);
       else
         std::fprintf(f, " %lu", v);
     }
@@ -71,13 +95,14 @@ void write_obj(std::FILE* f, const LoadedMesh& m, const FaceTable& t, const Norm
   }
 }
 
-void write_ply(std::FILE* f, const FaceTable& t, const Normals<double>* n) {
-  const std::size_t nv = n ? n->vertex.size() : t.vertex_count();
+void write_ply(std::FILE* f, const OutVertices& out) {
+  const FaceTable& t = out.t;
+  const std::size_t nv = out.count();
   std::fprintf(f,
                "ply\nformat binary_little_endian 1.0\ncomment written by meshlit\n"
                "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\n",
                nv);
-  if (n) std::fprintf(f, "property float nx\nproperty float ny\nproperty float nz\n");
+  if (out.n) std::fprintf(f, "property float nx\nproperty float ny\nproperty float nz\n");
   std::uint32_t largest = 0;
   for (std::size_t face = 0; face < t.face_count(); ++face)
     largest = std::max(largest, t.face_start[face + 1] - t.face_start[face]);
@@ -93,11 +118,11 @@ void write_ply(std::FILE* f, const FaceTable& t, const Normals<double>* n) {
     std::fwrite(b, 1, size, f);
   };
   for (std::size_t i = 0; i < nv; ++i) {
-    const std::size_t v = n && !n->slot_vertex.empty() ? n->slot_vertex[i] : i;
-    for (int k = 0; k < 3; ++k) put(&t.points[v][k], 8);
-    if (n)
+    const Vec3d& p = out.point(i);
+    for (int k = 0; k < 3; ++k) put(&p[k], 8);
+    if (out.n)
       for (int k = 0; k < 3; ++k) {
-        const float x = float(n->vertex[i][k]);
+        const float x = float(out.normal(i)[k]);
         put(&x, 4);
       }
   }
@@ -111,19 +136,23 @@ void write_ply(std::FILE* f, const FaceTable& t, const Normals<double>* n) {
       std::fwrite(&count, 1, 1, f);
     }
     for (std::uint32_t c = b; c < e; ++c) {
-      const std::uint32_t v = n ? std::uint32_t(n->slot_of_corner(t, c)) : t.corner_vertex[c];
+      const std::uint32_t v = out.of_corner(c);
       put(&v, 4);
     }
   }
 }
 
-void write_off(std::FILE* f, const FaceTable& t) {
-  std::fprintf(f, "OFF\n%zu %zu 0\n", t.vertex_count(), t.face_count());
-  for (const Vec3d& p : t.points) std::fprintf(f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
+// OFF has no normals: exactly the file's vertices and faces.
+void write_off(std::FILE* f, const LoadedMesh& m, const FaceTable& t) {
+  std::fprintf(f, "OFF\n%zu %zu 0\n", m.file_vertex_count, t.face_count());
+  for (std::size_t v = 0; v < m.file_vertex_count; ++v) {
+    const Vec3d& p = t.points[v];
+    std::fprintf(f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
+  }
   for (std::size_t face = 0; face < t.face_count(); ++face) {
     std::fprintf(f, "%u", t.face_start[face + 1] - t.face_start[face]);
     for (std::uint32_t c = t.face_start[face]; c < t.face_start[face + 1]; ++c)
-      std::fprintf(f, " %u", t.corner_vertex[c]);
+      std::fprintf(f, " %u", m.file_vertex[t.corner_vertex[c]]);
     std::fputc('\n', f);
   }
 }
@@ -167,11 +196,18 @@ void write_mesh_file(const std::string& path, const LoadedMesh& m, const FaceTab
   }
   if (ext != "obj" && ext != "ply" && ext != "off" && ext != "stl")
     throw InputError(path, "", "cannot write '." + ext + "' (expected .obj .ply .off .stl .om)");
+  // A programming error, checked in every build: normals from a table of the bare mesh would
+  // give the loader's copies normals of their own, and crease slots past the file's vertices.
+  if (m.file_vertex.size() != t.vertex_count() ||
+      (n && t.file_vertex_count() != m.file_vertex_count))
+    throw std::invalid_argument(
+        "write_mesh_file: the table is not this mesh's (normals need face_table(LoadedMesh))");
+  const OutVertices vertices{m, t, n};
   AtomicFile out(path);
   std::FILE* f = out.open();
-  if (ext == "obj") write_obj(f, m, t, n);
-  if (ext == "ply") write_ply(f, t, n);
-  if (ext == "off") write_off(f, t);
+  if (ext == "obj") write_obj(f, vertices);
+  if (ext == "ply") write_ply(f, vertices);
+  if (ext == "off") write_off(f, m, t);
   if (ext == "stl") write_stl(f, t, n);
   out.commit();
 }

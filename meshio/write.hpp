@@ -1,14 +1,22 @@
 #pragma once
-// Writing a mesh, with or without normals, chosen by the output's extension:
-//   .obj  `v x y z` at full precision (%.17g), `vn` to 9 significant digits, faces
-//         `f v//vn` per corner (so creases survive); without normals `f v`.
-//   .ply  binary little-endian: double x y z, float nx ny nz; a vertex with several normals
-//         (a crease vertex, or a copy made by the loader) is written once per normal, the
-//         extra ones after the file's vertices.
-//   .off  ASCII, %.17g;  .stl  binary, float (STL has no other), each polygon as its fan;
-//   .om   OpenMesh's writer (no normals).
-// Vertices keep their order: the file's vertices come first, in the file's order, and OBJ
-// faces refer to the file's vertex indices (LoadedMesh::file_vertex).
+// Writing a mesh, with or without normals, chosen by the output's extension. A written mesh
+// has the file's topology: the file's vertices, in the file's order (the loader's copies of a
+// vertex, LoadedMesh::file_vertex, are written as that vertex), and its faces on them, so a
+// mesh whose faces OpenMesh refused reads back with the file's vertex count and face indices.
+// The one exception is PLY with normals and creases (crease_angle < 180), which holds one
+// normal per vertex: a vertex the creases split is written once per group of its corners,
+// the extra ones appended after the file's vertices in the order of the normal slots
+// (normals.hpp). OBJ carries a normal per corner, so it keeps the file's vertices even then.
+//   .obj  `v x y z` at full precision (%.17g), the file's vertices only; `vn` to 9 significant
+//         digits, one per file vertex and one per extra group; faces `f v//vn` per corner (so
+//         creases survive); without normals `f v`.
+//   .ply  binary little-endian: double x y z, float nx ny nz; crease-split vertices as above.
+//   .off  ASCII, %.17g, no normals: exactly the file's vertices and faces.
+//   .stl  binary, float (STL has no other), each polygon as its fan (no shared vertices).
+//   .om   OpenMesh's writer (no normals): OpenMesh's own structure, which cannot hold the faces
+//         it refused on the file's vertices, so the loader's copies stay separate vertices.
+// Normals must come from a table built with face_table(const LoadedMesh&, ...), else
+// std::invalid_argument (a programming error, not bad input).
 // The output is written whole or not at all: to a temporary file beside it, then renamed.
 // Errors are InputError naming the output (unknown extension, cannot create or write).
 

@@ -47,6 +47,12 @@ foreach(ext obj ply off stl om)
   add_test(NAME gen_torusAs_${ext} COMMAND sh -c "$<TARGET_FILE:meshlit-gen> torus --irregular --resolution 12 -o ${out}/gen.${ext} && $<TARGET_FILE:meshlit-info> ${out}/gen.${ext}")
   set_tests_properties(gen_torusAs_${ext} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "closed")
 endforeach()
+# A box wound inconsistently (OpenMesh refuses some of its faces and the loader copies
+# vertices): meshlit-normals writes the file's 8 vertices and its faces on them, closed.
+foreach(ext obj off ply)
+  add_test(NAME normals_inconsistentCubeKeeps8VerticesAs_${ext} COMMAND sh -c "$<TARGET_FILE:meshlit-normals> ${td}/fix_cube_inconsistent_winding.obj -o ${out}/inconsistent.${ext} 2>/dev/null && $<TARGET_FILE:meshlit-info> --json ${out}/inconsistent.${ext} | grep '\"vertices\":8,' | grep -q '\"boundary_edges\":0,'")
+  set_tests_properties(normals_inconsistentCubeKeeps8VerticesAs_${ext} PROPERTIES LABELS cli)
+endforeach()
 add_test(NAME bench_normalsQuick COMMAND $<TARGET_FILE:meshlit-bench> normals --faces 20000 --runs 1 --json)
 add_test(NAME bench_loadQuick COMMAND $<TARGET_FILE:meshlit-bench> load --faces 20000 --runs 1 --dir ${out})
 set_tests_properties(info_noArguments info_unknownFlag info_help info_missingFile

@@ -27,8 +27,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -901,6 +903,140 @@ TEST(WriteNormals, creasedCubePlySplitsCornerVertices) {
   for (const meshlit::Vec3d& fn : back.file_corner_normals)
     EXPECT_NEAR(std::abs(fn[0]) + std::abs(fn[1]) + std::abs(fn[2]), 1.0, 1e-7);  // an axis
 }
+
+// ---------------------------------------------------------------- the file's topology out
+
+// A file's own v and f lines (1-based plain indices), read here by hand: what the written
+// meshes are checked against, independently of meshlit's reader.
+struct ObjByHand {
+  std::vector<Vec3d> points;
+  Faces faces;
+};
+ObjByHand obj_by_hand(const std::string& path) {
+  ObjByHand d;
+  std::istringstream in(read_text(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if (tag == "v") {
+      double x, y, z;
+      s >> x >> y >> z;
+      d.points.emplace_back(x, y, z);
+    } else if (tag == "f") {
+      d.faces.emplace_back();
+      for (long i; s >> i;) d.faces.back().push_back(std::uint32_t(i - 1));
+    }
+  }
+  return d;
+}
+
+// Edges of `faces` (as vertex pairs) used by exactly one face.
+std::size_t boundary_edges_of(const Faces& faces) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& f : faces)
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const std::uint32_t a = f[i], b = f[(i + 1) % f.size()];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::size_t n = 0;
+  for (const auto& [edge, count] : uses) n += count == 1 ? 1 : 0;
+  return n;
+}
+
+// The uniform vertex normal the contract gives file vertex v: the mean of the unit normals
+// (textbook Newell sum, right-hand rule) of every face naming v in the file.
+Vec3d uniform_normal_by_hand(const ObjByHand& d, std::uint32_t v) {
+  Vec3d sum(0);
+  for (const auto& f : d.faces) {
+    if (std::find(f.begin(), f.end(), v) == f.end()) continue;
+    Vec3d n(0);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      n += OpenMesh::cross(d.points[f[i]], d.points[f[(i + 1) % f.size()]]);
+    sum += n.normalized();
+  }
+  return sum.normalized();
+}
+
+struct TopologyWriteCase {
+  const char* name;
+  const char* ext;
+  bool normals;
+  double crease;
+  std::size_t vertices;  // in the written file
+};
+void PrintTo(const TopologyWriteCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
+// The box whose +z and +x faces are reversed (OpenMesh refuses some of its faces; the loader
+// copies 5 vertices): written, it has the file's 8 vertices and 6 faces on them, closed.
+// Only PLY with creases splits vertices: one per corner and side, the box's edges being
+// creases at 60 degrees (8 x 3 = 24).
+const TopologyWriteCase kTopologyWrite[] = {
+    {"objWithNormals", "obj", true, 180, 8},   {"offWithNormals", "off", true, 180, 8},
+    {"plyWithNormals", "ply", true, 180, 8},   {"objPlain", "obj", false, 180, 8},
+    {"offPlain", "off", false, 180, 8},        {"plyPlain", "ply", false, 180, 8},
+    {"objCreased60", "obj", true, 60, 8},      {"offCreased60", "off", true, 60, 8},
+    {"plyCreased60SplitsCorners", "ply", true, 60, 24},
+};
+
+class WriteFileTopology : public ::testing::TestWithParam<TopologyWriteCase> {};
+
+TEST_P(WriteFileTopology, cubeInconsistentWindingKeepsTheFileVerticesAndFaces) {
+  const TopologyWriteCase& c = GetParam();
+  const std::string in = data("fix_cube_inconsistent_winding.obj");
+  const ObjByHand file = obj_by_hand(in);
+  ASSERT_EQ(file.points.size(), 8u);
+  const LoadedMesh m = meshlit::read_mesh_file(in);
+  ASSERT_GT(m.mesh.n_vertices(), 8u) << "the loader copied vertices";
+  const FaceTable t = meshlit::face_table(m, c.crease < 180);
+  meshlit::Normals<double> n;
+  meshlit::compute_normals(
+      t, {meshlit::FaceNormalMethod::newell, meshlit::VertexWeighting::uniform, c.crease}, n);
+  ScratchDir dir;
+  const std::string out = dir.file(std::string("box.") + c.ext);
+  meshlit::write_mesh_file(out, m, t, c.normals ? &n : nullptr);
+  const LoadedMesh back = meshlit::read_mesh_file(out);
+  EXPECT_EQ(back.file_vertex_count, c.vertices);
+  ASSERT_EQ(back.mesh.n_faces(), file.faces.size());
+  const Faces written = file_faces(back);  // in the written file's own indices
+  if (c.vertices == file.points.size()) {
+    EXPECT_EQ(written, file.faces) << "the file's face indices";
+    EXPECT_EQ(boundary_edges_of(written), 0u) << "closed, as the file is";
+    for (std::size_t v = 0; v < file.points.size(); ++v)
+      EXPECT_EQ(point(back, v), file.points[v]) << "vertex " << v;
+  }
+  // Every corner is at its file vertex's position, with the normal the contract gives it.
+  ASSERT_EQ(written.size(), file.faces.size());
+  std::size_t corner = 0;
+  for (std::size_t f = 0; f < file.faces.size(); ++f) {
+    ASSERT_EQ(written[f].size(), file.faces[f].size());
+    for (std::size_t k = 0; k < file.faces[f].size(); ++k, ++corner) {
+      const std::uint32_t fv = file.faces[f][k];
+      EXPECT_EQ(point(back, written[f][k]), file.points[fv]) << "face " << f << " corner " << k;
+      if (!c.normals || std::string(c.ext) == "off") continue;
+      ASSERT_EQ(back.file_corner_normals.size(), 24u);
+      Vec3d want = uniform_normal_by_hand(file, fv);
+      if (c.crease < 180) {  // every corner on its own: its face's normal
+        const ObjByHand one{file.points, {file.faces[f]}};
+        want = uniform_normal_by_hand(one, fv);
+      }
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(back.file_corner_normals[corner][i], want[i], 1e-7)
+            << "face " << f << " corner " << k;
+    }
+  }
+  if (!c.normals || std::string(c.ext) == "off") {
+    EXPECT_TRUE(back.file_corner_normals.empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, WriteFileTopology, ::testing::ValuesIn(kTopologyWrite),
+                         [](const ::testing::TestParamInfo<TopologyWriteCase>& info) {
+                           return std::string(info.param.name);
+                         });
 
 // ---------------------------------------------------------------- regressions
 
