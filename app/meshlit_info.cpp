@@ -25,7 +25,7 @@ void print_text(const LoadedMesh& m, const MeshInfo& i) {
   std::printf("edges         %zu\n", i.edges);
   std::printf("bounds        x [%.9g, %.9g]  y [%.9g, %.9g]  z [%.9g, %.9g]\n", i.bounds_min[0],
               i.bounds_max[0], i.bounds_min[1], i.bounds_max[1], i.bounds_min[2], i.bounds_max[2]);
-  std::printf("boundary      %zu edges%s\n", i.boundary_edges, i.boundary_edges ? "" : " (closed)");
+  std::printf("boundary      %zu edges%s\n", i.boundary_edges, i.closed() ? " (closed)" : "");
   std::printf("non-manifold  %zu edges, %zu vertices\n", i.non_manifold_edges,
               i.non_manifold_vertices);
   if (i.winding_consistent())
@@ -69,6 +69,7 @@ nlohmann::json to_json(const LoadedMesh& m, const MeshInfo& i) {
            {{i.bounds_min[0], i.bounds_min[1], i.bounds_min[2]},
             {i.bounds_max[0], i.bounds_max[1], i.bounds_max[2]}}},
           {"boundary_edges", i.boundary_edges},
+          {"closed", i.closed()},
           {"non_manifold_edges", i.non_manifold_edges},
           {"non_manifold_vertices", i.non_manifold_vertices},
           {"flipped_edges", i.flipped_edges},
@@ -94,7 +95,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Prints what is in a mesh file: counts, polygon sizes, bounds, boundary,\n"
       "non-manifold parts, winding, degenerate faces and how far Newell and cross-product\n"
-      "face normals disagree. Reads .obj .off .ply .stl .om .vtp .vtk.\n"
+      "face normals disagree. Counted on the file's own vertices and faces (copies the loader\n"
+      "makes for OpenMesh change nothing); closed means no boundary edge, whatever the\n"
+      "winding. Reads .obj .off .ply .stl .om .vtp .vtk.\n"
       "Exit codes: 0 ok, 2 usage, 3 bad input.",
       "meshlit-info"};
   std::string path;

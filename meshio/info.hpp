@@ -1,7 +1,8 @@
 #pragma once
 // What a person inspecting a mesh wants to know about it (meshlit-info prints it).
-// Edge and winding figures are taken in the file's vertex indices, so vertices the loader
-// copied for refused faces do not hide a non-manifold edge or a flipped face.
+// Everything is counted on the file's topology: an edge is a pair of the file's vertices and
+// a fan is made of the faces that name a file vertex, so the vertices the loader copied for
+// faces OpenMesh refused (LoadedMesh::file_vertex) hide nothing and add nothing.
 
 #include <cstdint>
 #include <map>
@@ -17,10 +18,13 @@ struct MeshInfo {
   std::size_t corners = 0;                           // sum of the faces' sizes
   std::map<std::size_t, std::size_t> polygon_sizes;  // vertex count -> faces
   Vec3d bounds_min{0}, bounds_max{0};
-  std::size_t boundary_edges = 0;         // used by one face
-  std::size_t non_manifold_edges = 0;     // used by three faces or more
-  std::size_t flipped_edges = 0;          // used by two faces in the same direction
-  std::size_t non_manifold_vertices = 0;  // whose faces form more than one fan
+  std::size_t boundary_edges = 0;      // used by one face
+  std::size_t non_manifold_edges = 0;  // used by three faces or more
+  std::size_t flipped_edges = 0;       // used by two faces in the same direction
+  // Whose corners form more than one fan, corners being joined where their faces share an
+  // edge at the vertex (whatever the winding, and however many faces share it): a bowtie. A
+  // vertex on a non-manifold edge is counted there, not here, unless it also has another fan.
+  std::size_t non_manifold_vertices = 0;
   std::size_t isolated_vertices = 0;      // in no face
   std::size_t degenerate_faces = 0;       // zero area (Newell's N is the zero vector)
   long long first_degenerate_face = -1;   // the file's face index
@@ -29,6 +33,10 @@ struct MeshInfo {
   long long max_newell_cross_face = -1;  // the file's face index; -1 when all agree exactly
   std::size_t faces_over_1_degree = 0;
   bool winding_consistent() const { return flipped_edges == 0; }
+  // Closed: no boundary edge, every edge of the file has two faces or more. This is topology
+  // only: a closed surface wound inconsistently (flipped edges) is still closed, it just has
+  // no consistent inside and outside (see winding_consistent).
+  bool closed() const { return faces > 0 && boundary_edges == 0; }
 };
 
 MeshInfo mesh_info(const LoadedMesh& m);

@@ -53,6 +53,9 @@ foreach(ext obj off ply)
   add_test(NAME normals_inconsistentCubeKeeps8VerticesAs_${ext} COMMAND sh -c "$<TARGET_FILE:meshlit-normals> ${td}/fix_cube_inconsistent_winding.obj -o ${out}/inconsistent.${ext} 2>/dev/null && $<TARGET_FILE:meshlit-info> --json ${out}/inconsistent.${ext} | grep '\"vertices\":8,' | grep -q '\"boundary_edges\":0,'")
   set_tests_properties(normals_inconsistentCubeKeeps8VerticesAs_${ext} PROPERTIES LABELS cli)
 endforeach()
+# meshlit-info counts on the file's topology: the same box is closed, no vertex non-manifold.
+add_test(NAME info_inconsistentCubeIsClosed COMMAND sh -c "$<TARGET_FILE:meshlit-info> --json ${td}/fix_cube_inconsistent_winding.obj | grep '\"boundary_edges\":0,' | grep '\"non_manifold_vertices\":0,' | grep '\"flipped_edges\":6,' | grep -q '\"closed\":true,' && $<TARGET_FILE:meshlit-info> ${td}/fix_cube_inconsistent_winding.obj | grep -q '^boundary  *0 edges (closed)$'")
+set_tests_properties(info_inconsistentCubeIsClosed PROPERTIES LABELS cli)
 add_test(NAME bench_normalsQuick COMMAND $<TARGET_FILE:meshlit-bench> normals --faces 20000 --runs 1 --json)
 add_test(NAME bench_loadQuick COMMAND $<TARGET_FILE:meshlit-bench> load --faces 20000 --runs 1 --dir ${out})
 set_tests_properties(info_noArguments info_unknownFlag info_help info_missingFile

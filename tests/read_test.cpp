@@ -38,6 +38,7 @@
 #include <gtest/gtest.h>
 
 #include "meshio/errors.hpp"
+#include "meshio/info.hpp"
 #include "meshio/mesh.hpp"
 #include "meshio/normals.hpp"
 #include "meshio/read.hpp"
@@ -1036,6 +1037,61 @@ TEST_P(WriteFileTopology, cubeInconsistentWindingKeepsTheFileVerticesAndFaces) {
 INSTANTIATE_TEST_SUITE_P(Cases, WriteFileTopology, ::testing::ValuesIn(kTopologyWrite),
                          [](const ::testing::TestParamInfo<TopologyWriteCase>& info) {
                            return std::string(info.param.name);
+                         });
+
+// ---------------------------------------------------------------- meshlit-info's counts
+
+// On the file's topology: an edge is a pair of file vertices, whatever copies the loader made.
+// Every figure below is worked out by hand from the file.
+struct InfoCase {
+  const char* file;
+  std::size_t vertices, faces, edges, boundary, non_manifold_edges, flipped;
+  std::size_t non_manifold_vertices;
+  bool closed;
+};
+void PrintTo(const InfoCase& c, std::ostream* os) {
+  *os << c.file;
+}
+
+const InfoCase kInfo[] = {
+    // a box, two faces reversed: 12 edges, each with two faces; the 6 between a reversed and
+    // an outward face are flipped (the edge +z/+x joins two reversed faces: not flipped);
+    // every corner's 3 faces make one fan. Closed, whatever the winding.
+    {"fix_cube_inconsistent_winding.obj", 8, 6, 12, 0, 0, 6, 0, true},
+    // the same box wound outward
+    {"ok_cube.obj", 8, 6, 12, 0, 0, 0, 0, true},
+    // three triangles on edge 1-2 (0-1 here): 7 edges, 6 of them with one face; at vertices
+    // 0 and 1 the three faces are one fan through the shared edge
+    {"fix_nonmanifold_edge.obj", 5, 3, 7, 6, 1, 0, 0, false},
+    // a closed tetrahedron with its last face reversed: its 3 edges are flipped
+    {"fix_flipped_tetra.obj", 4, 4, 6, 0, 0, 3, 0, true},
+    // two triangles on edge 1-2, both traversing it 1 -> 2
+    {"fix_flipped_strip.obj", 4, 2, 5, 4, 0, 1, 0, false},
+    // two triangles sharing only vertex 0: two fans there
+    {"ok_bowtie.obj", 5, 2, 6, 6, 0, 0, 1, false},
+};
+
+class Info : public ::testing::TestWithParam<InfoCase> {};
+
+TEST_P(Info, countsOnTheFileTopology) {
+  const InfoCase& c = GetParam();
+  const LoadedMesh m = meshlit::read_mesh_file(data(c.file));
+  const meshlit::MeshInfo i = meshlit::mesh_info(m);
+  EXPECT_EQ(i.vertices, c.vertices);
+  EXPECT_EQ(i.faces, c.faces);
+  EXPECT_EQ(i.edges, c.edges);
+  EXPECT_EQ(i.boundary_edges, c.boundary);
+  EXPECT_EQ(i.non_manifold_edges, c.non_manifold_edges);
+  EXPECT_EQ(i.flipped_edges, c.flipped);
+  EXPECT_EQ(i.winding_consistent(), c.flipped == 0);
+  EXPECT_EQ(i.non_manifold_vertices, c.non_manifold_vertices);
+  EXPECT_EQ(i.closed(), c.closed);
+  EXPECT_EQ(i.isolated_vertices, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, Info, ::testing::ValuesIn(kInfo),
+                         [](const ::testing::TestParamInfo<InfoCase>& info) {
+                           return test_name(info.param.file);
                          });
 
 // ---------------------------------------------------------------- regressions
