@@ -1,5 +1,6 @@
 #include "lighting/scene_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <initializer_list>
@@ -281,6 +282,62 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
   return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
+// nlohmann keeps the last of two equal keys; the contract makes a key given twice an error.
+// Its parser callback sees every key, container and value as they are read: a stack of the
+// open containers (the keys seen in each object, the element count of each array) names the
+// JSON path of a repeated key.
+class DuplicateKeys {
+ public:
+  explicit DuplicateKeys(const std::string& file) : file_(&file) {}
+  bool operator()(int, Json::parse_event_t event, Json& parsed) {
+    using E = Json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        count_element();
+        open_.push_back({event == E::array_start, {}, {}, -1});
+        break;
+      case E::object_end:
+      case E::array_end:
+        open_.pop_back();
+        break;
+      case E::key: {
+        Container& o = open_.back();
+        std::string key = parsed.get<std::string>();
+        if (std::find(o.keys.begin(), o.keys.end(), key) != o.keys.end())
+          throw InputError(*file_, path(key), "the key \"" + key + "\" is given twice");
+        o.keys.push_back(key);
+        o.key = std::move(key);
+        break;
+      }
+      case E::value:
+        count_element();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Container {
+    bool array;
+    std::vector<std::string> keys;  // an object's keys so far (objects here are small)
+    std::string key;                // the key being read
+    long index;                     // an array's element being read
+  };
+  void count_element() {
+    if (!open_.empty() && open_.back().array) ++open_.back().index;
+  }
+  std::string path(const std::string& last) const {
+    std::string p;
+    for (std::size_t i = 0; i + 1 < open_.size(); ++i)
+      p += open_[i].array ? "[" + std::to_string(open_[i].index) + "]"
+                          : (p.empty() ? "" : ".") + open_[i].key;
+    return p + (p.empty() ? "" : ".") + last;
+  }
+  const std::string* file_;
+  std::vector<Container> open_;
+};
+
 }  // namespace
 
 namespace {
@@ -295,6 +352,11 @@ void check_shape(const std::string& text, const std::string& file) {
     throw InputError(file, "",
                      "a scene of " + std::to_string(text.size()) + " bytes is more than the " +
                          std::to_string(kMaxSceneBytes >> 20) + " MiB a scene may be");
+  // A JSON text has no NUL byte (nlohmann stops reading at one, silently): most often this is
+  // a binary file given as a scene.
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(file, line_and_column(text, nul),
+                     "a NUL byte: not a JSON text (a binary file?)");
   int depth = 0;
   bool in_string = false, escaped = false;
   std::size_t line = 1;
@@ -325,7 +387,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   check_shape(text, file);
   Json root;
   try {
-    root = Json::parse(text);
+    root = Json::parse(text, DuplicateKeys(file));
   } catch (const Json::parse_error& e) {
     std::string why = e.what();
     const std::size_t colon = why.rfind(": ");

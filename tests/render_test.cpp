@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -169,10 +170,13 @@ int plane_error(const std::string& name, const Scene& scene) {
 }
 
 Scene with(const std::string& extra_json) {
-  // The base scene with some fields replaced: parsed as one object so every field is validated.
-  std::string base = R"({"size": [160, 120], "shading": "phong",
-      "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]})";
-  return parse_scene(base + (extra_json.empty() ? "" : ", " + extra_json) + "}", "test scene");
+  // The base scene with some fields replaced (a key given twice is an error, so the fields are
+  // merged as JSON), then read as one scene so that every field is validated.
+  nlohmann::json scene = nlohmann::json::parse(R"({"size": [160, 120], "shading": "phong",
+      "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]}})");
+  const nlohmann::json extra = nlohmann::json::parse("{" + extra_json + "}");
+  for (auto& [key, value] : extra.items()) scene[key] = value;
+  return parse_scene(scene.dump(), "test scene");
 }
 
 }  // namespace

@@ -164,6 +164,14 @@ const BadScene kBadScenes[] = {
      R"({"camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 0, 2]}})",
      "camera.view_up", "not parallel"},
     {"viewUpZero", R"({"camera": {"view_up": [0, 0, 0]}})", "camera.view_up", "non-zero"},
+    {"keyTwiceAtTopLevel", R"({"size": [64, 48], "shading": "flat", "size": [32, 24]})", "size",
+     "given twice"},
+    {"keyTwiceInALight", R"({"lights": [{}, {"frame": "camera", "frame": "world"}]})",
+     "lights[1].frame", "given twice"},
+    {"keyTwiceInASpot", R"({"lights": [{"spot": {"cutoff": 10, "exponent": 1, "cutoff": 20}}]})",
+     "lights[0].spot.cutoff", "given twice"},
+    {"keyTwiceInATransformStep", R"({"transform": [{"scale": [1, 1, 1]}, {"rotate": [1, 0, 0, 1], "rotate": [2, 0, 0, 1]}]})",
+     "transform[1].rotate", "given twice"},
     {"viewUnknown", R"({"camera": {"view": "side"}})", "camera.view", "\"front\" or \"back\""},
     {"zoomZero", R"({"camera": {"zoom": 0}})", "camera.zoom", "> 0"},
     {"zoomNegative", R"({"camera": {"zoom": -2}})", "camera.zoom", "> 0"},
@@ -247,6 +255,35 @@ INSTANTIATE_TEST_SUITE_P(Cases, BadSceneTest, ::testing::ValuesIn(kBadScenes),
                          [](const ::testing::TestParamInfo<BadScene>& i) {
                            return std::string(i.param.name);
                          });
+
+TEST(SceneRead, bytesAfterANulAreAnError) {
+  // nlohmann would stop at the NUL and read {"size": [64, 48]} alone.
+  const std::string text("{\"size\": [64, 48]}\0{\"size\": [1, 1]}", 35);
+  try {
+    parse(text);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "line 1, column 19");
+    EXPECT_NE(e.cause().find("NUL byte"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneRead, aPngGivenAsASceneSaysSo) {
+  const std::string png("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x40[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[", 60);
+  try {
+    parse(png);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.cause().find("not a JSON text"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneRead, theSameKeyInTwoObjectsIsFine) {
+  const Scene s = parse(R"({"lights": [{"frame": "camera"}, {"frame": "object", "spot": {"cutoff": 5}}],
+      "material": {"shininess": 3}, "back_material": {"shininess": 4}})");
+  EXPECT_EQ(s.lights[1].frame, LightFrame::object);
+  EXPECT_EQ(*s.back_material.shininess, 4);
+}
 
 TEST(SceneRead, aSceneLargerThan16MiBIsRefused) {
   const std::string big = "{\"mesh\": \"" + std::string(std::size_t(17) << 20, 'x') + "\"}";
