@@ -417,6 +417,59 @@ TEST(VertexNormals, creaseSplitsCubeCornersIntoThree) {
   for (std::size_t v = 0; v < 8; ++v) EXPECT_LE(angle(smooth.vertex[v], all.vertex[v]), 1e-15);
 }
 
+TEST(VertexNormals, creaseAngleEqualToTheDihedralIsSmooth) {
+  // A crease is where normals differ by MORE than the angle: the cube's 90-degree edges at
+  // crease_angle 90 stay smooth, so its 8 vertices keep one normal each, the uniform mean.
+  const Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+                         {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 4, 7, 3}, {1, 2, 6, 5}});
+  for (VertexWeighting w : {VertexWeighting::uniform, VertexWeighting::angle}) {
+    const auto n = normals_of<double>(m, w, FaceNormalMethod::newell, 90);
+    ASSERT_EQ(n.vertex.size(), 8u) << to_string(w);
+    for (std::size_t v = 0; v < 8; ++v) {
+      const Vec3d p = m.point(Mesh::VertexHandle(int(v)));
+      const Vec3d diagonal = (p - Vec3d(0.5, 0.5, 0.5)).normalized();  // by symmetry
+      EXPECT_LE(angle(n.vertex[v], diagonal), 1e-15) << to_string(w) << " vertex " << v;
+    }
+  }
+  // Just below 90 every edge is a crease: 24 normals.
+  EXPECT_EQ(normals_of<double>(m, VertexWeighting::uniform, FaceNormalMethod::newell, 89.999).vertex.size(), 24u);
+}
+
+TEST(VertexNormals, maxWeightsAreExactOnASphere) {
+  // Max (1999): where a vertex and its neighbours lie on one sphere, his weights give the
+  // sphere's normal exactly, whatever the triangles' shapes. The irregular icosphere's
+  // vertices are on the unit sphere to rounding, so only rounding is left; the next best
+  // weighting (angle) is off by about a degree there.
+  ExactSurface e = make_surface({Surface::sphere, 3, true, 7});
+  const auto max = normals_of<double>(e.mesh, VertexWeighting::max);
+  const auto by_angle = normals_of<double>(e.mesh, VertexWeighting::angle);
+  double worst_max = 0, worst_angle = 0;
+  for (std::size_t v = 0; v < e.normals.size(); ++v) {
+    const Vec3d exact = e.mesh.point(Mesh::VertexHandle(int(v))).normalized();
+    worst_max = std::max(worst_max, angle(max.vertex[v], exact));
+    worst_angle = std::max(worst_angle, angle(by_angle.vertex[v], exact));
+  }
+  EXPECT_LT(worst_max, 1e-9) << "radians";
+  EXPECT_GT(worst_angle, 1e-3) << "the case does not tell Max's weights from others";
+}
+
+TEST(VertexNormals, reflexCornerOfAQuadWeighsItsInteriorAngle) {
+  // A dart (0,0) (1,2) (0,1) (-1,2) in z = 0, counter-clockwise: its corner at (0,1) is
+  // reflex, 270 degrees inside. A triangle on the dart's edge (0,1)-(-1,2) leans out of the
+  // plane. Angle weights at (0,1): the dart 3 pi / 2, the triangle its own corner angle.
+  const std::vector<Vec3d> p = {{0, 0, 0}, {1, 2, 0}, {0, 1, 0}, {-1, 2, 0}, {-1, 0.5, 1}};
+  const Mesh m = mesh_of(p, {{0, 1, 2, 3}, {3, 2, 4}});
+  const Vec3d nq(0, 0, 1);
+  const Vec3d nt = OpenMesh::cross(p[2] - p[3], p[4] - p[3]).normalized();
+  const Vec3d e1 = p[4] - p[2], e2 = p[3] - p[2];
+  const double triangle_corner = std::acos(OpenMesh::dot(e1, e2) / (e1.norm() * e2.norm()));
+  const Vec3d want = (nq * (1.5 * M_PI) + nt * triangle_corner).normalized();
+  const auto n = normals_of<double>(m, VertexWeighting::angle);
+  EXPECT_LE(angle(n.vertex[2], want), 1e-12);
+  // The convex reading (90 degrees) would be this far off:
+  EXPECT_GT(angle((nq * (0.5 * M_PI) + nt * triangle_corner).normalized(), want), 0.05);
+}
+
 TEST(VertexNormals, crossMethodUsesFileVertexOrder) {
   // The concave quad whose first corner is reflex: the face's first three vertices must be
   // the ones given to add_face, so the cross method flips.

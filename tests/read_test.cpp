@@ -254,6 +254,7 @@ const OrdinaryCase kOrdinary[] = {
     {"ok_cube_ascii.ply", "ply-ascii", 8, 6},
     {"ok_cube_binary_le.ply", "ply-binary-le", 8, 6},
     {"ok_cube_binary_be.ply", "ply-binary-be", 8, 6},
+    {"ok_cube_binary_be_float.ply", "ply-binary-be", 8, 6},
     {"ok_cube_ascii.stl", "stl", 8, 12},
     {"ok_cube_binary.stl", "stl", 8, 12},
 };
@@ -298,7 +299,8 @@ INSTANTIATE_TEST_SUITE_P(Cube, OpenMeshAgrees, ::testing::ValuesIn(kOrdinary),
 
 TEST(ReadCube, EveryQuadFormatGivesTheSameDoubles) {
   for (const char* file : {"ok_cube.obj", "ok_cube.off", "ok_cube_ascii.ply",
-                           "ok_cube_binary_le.ply", "ok_cube_binary_be.ply"}) {
+                           "ok_cube_binary_le.ply", "ok_cube_binary_be.ply",
+                           "ok_cube_binary_be_float.ply"}) {
     SCOPED_TRACE(file);
     const LoadedMesh m = meshlit::read_mesh_file(data(file));
     ASSERT_EQ(m.mesh.n_vertices(), cube_points().size());

@@ -6,6 +6,7 @@ the output is the same on every machine (explicit byte orders, no timestamps).
 
   ok_cube_binary_le.ply   the cube of ok_cube.obj, binary little-endian, float x y z
   ok_cube_binary_be.ply   the same, binary big-endian, double x y z
+  ok_cube_binary_be_float.ply  the same, binary big-endian, float32 x y z, uint8/int32 lists
   ok_cube_binary.stl      the 12 triangles of ok_cube_ascii.stl, binary
   obj_crlf.obj            obj_features.obj with CRLF line endings
   bad_truncated_binary.ply  binary PLY whose body ends inside vertex 5
@@ -94,6 +95,9 @@ def main():
     write("ok_cube_binary_be.ply",
           ply_header("binary_big_endian", 8, 6, "double") +
           ply_body(">", "d", CUBE_POINTS, CUBE_QUADS))
+    write("ok_cube_binary_be_float.ply",
+          ply_header("binary_big_endian", 8, 6, "float32") +
+          ply_body(">", "f", CUBE_POINTS, CUBE_QUADS))
     write("ok_cube_binary.stl", stl_binary("binary STL: meshlit test cube", cube_triangles()))
 
     # obj_features.obj with CRLF line endings (kept byte for byte by .gitattributes).
