@@ -114,14 +114,17 @@ target_compile_definitions(app_tests PRIVATE
   MESHLIT_SCENE="${PROJECT_SOURCE_DIR}/data/scenes/teapot-brass.json"
   MESHLIT_BAD_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_nan.obj"
   MESHLIT_OUT="${CMAKE_CURRENT_BINARY_DIR}"
-  MESHLIT_SHOT_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference.png")
+  MESHLIT_SHOT_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference.png"
+  MESHLIT_TORUS="${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj"
+  MESHLIT_SHOT_TOP_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference-top.png")
 vtk_module_autoinit(TARGETS app_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
 # Qt wants a private runtime folder; CI has none.
 set(xdg ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 file(MAKE_DIRECTORY ${xdg})
 file(CHMOD ${xdg} PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 add_test(NAME app_referenceFromShot COMMAND env -u DISPLAY ${shot} --scene ${PROJECT_SOURCE_DIR}/data/scenes/teapot-brass.json --size 200x150 -o ${CMAKE_CURRENT_BINARY_DIR}/app-reference.png)
-set_tests_properties(app_referenceFromShot PROPERTIES FIXTURES_SETUP app_reference LABELS "app;osmesa")
+add_test(NAME app_topReferenceFromShot COMMAND env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj --up +Z --view top --size 200x150 -o ${CMAKE_CURRENT_BINARY_DIR}/app-reference-top.png)
+set_tests_properties(app_referenceFromShot app_topReferenceFromShot PROPERTIES FIXTURES_SETUP app_reference LABELS "app;osmesa")
 add_test(NAME app_window COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:app_tests>)
 set_tests_properties(app_window PROPERTIES FIXTURES_REQUIRED app_reference LABELS app
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${xdg}")

@@ -8,6 +8,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -72,6 +73,33 @@ class AppTest : public QObject {
     const double f = differing_fraction(out, MESHLIT_SHOT_REFERENCE);
     QVERIFY2(f >= 0 && f <= 0.002,
              qPrintable(QString("%1 of pixels differ from meshlit-shot's").arg(f)));
+  }
+
+  void viewMenuTopOfAZUpTorusMatchesMeshlitShot() {
+    // View > Up axis > +Z, then View > Standard view > Top, as a person would pick them: the
+    // picture is meshlit-shot's --up +Z --view top (and not the edge-on front view before it).
+    MainWindow w;
+    w.view_widget()->setFixedSize(200, 150);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_TORUS, true)), QString());
+    auto action = [&w](const char* text) {
+      for (QAction* a : w.findChildren<QAction*>())
+        if (a->text() == text) return a;
+      return static_cast<QAction*>(nullptr);
+    };
+    const std::string front = std::string(MESHLIT_OUT) + "/app-torus-front.png",
+                      top = std::string(MESHLIT_OUT) + "/app-torus-top.png";
+    QVERIFY(action("+Z") && action("Top"));
+    action("+Z")->trigger();  // z up, seen from the front: edge-on
+    QVERIFY(w.save_screenshot(front));
+    action("Top")->trigger();
+    QVERIFY(w.save_screenshot(top));
+    const double same = differing_fraction(top, MESHLIT_SHOT_TOP_REFERENCE);
+    QVERIFY2(same >= 0 && same <= 0.002,
+             qPrintable(QString("%1 of pixels differ from meshlit-shot --view top").arg(same)));
+    QVERIFY2(differing_fraction(front, MESHLIT_SHOT_TOP_REFERENCE) > 0.05,
+             "the first view already looked like the top view: the check cannot tell");
   }
 
   void shadingRebuildsOnceMovingALightDoesNot() {
