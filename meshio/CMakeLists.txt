@@ -7,6 +7,7 @@ add_library(meshlit_meshio
   normal_error.cpp
   normals.cpp
   read.cpp
+  read_om.cpp
   read_vtk.cpp
   teapot.cpp
   write.cpp

@@ -15,12 +15,15 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include "meshio/builder.hpp"
+#include "meshio/omerr_capture.hpp"
 
 namespace meshlit {
 
 namespace detail {
 // In read_vtk.cpp, so that VTK's headers stay out of here.
 void read_vtk_polydata(const std::string& path, bool xml, MeshBuilder& b);
+// In read_om.cpp.
+void read_om(const std::string& path, LoadedMesh& out);
 }  // namespace detail
 
 namespace {
@@ -28,6 +31,7 @@ namespace {
 constexpr bool kBigEndianHost = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
 
 using detail::MeshBuilder;
+using detail::OmerrCapture;
 using detail::Place;
 
 // A position in a text file: the current line [p, line_end) and its number.
@@ -737,59 +741,6 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   }
 }
 
-// ---------------------------------------------------------------- OM
-
-// OpenMesh reports problems only on omerr(), which writes to std::cerr: capture them while
-// it reads by lending std::cerr another buffer. (omerr()'s own connect/disconnect leak.)
-class OmerrCapture {
- public:
-  OmerrCapture() : old_(std::cerr.rdbuf(text_.rdbuf())) {}
-  ~OmerrCapture() {
-    omerr().flush();
-    std::cerr.rdbuf(old_);
-  }
-  std::string first_line() {
-    omerr().flush();
-    std::string s = text_.str(), line;
-    std::istringstream in(s);
-    while (std::getline(in, line))
-      if (!line.empty()) return line;
-    return {};
-  }
-
- private:
-  std::ostringstream text_;
-  std::streambuf* old_;
-};
-
-void read_om(const std::string& path, LoadedMesh& out) {
-  {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-    std::fclose(f);
-  }
-  OmerrCapture capture;
-  if (!OpenMesh::IO::read_mesh(out.mesh, path)) {
-    std::string why = capture.first_line();
-    throw InputError(
-        path, "",
-        "OpenMesh could not read this OM file" + (why.empty() ? std::string() : " (" + why + ")"));
-  }
-  for (auto v : out.mesh.vertices()) {
-    const Vec3d& p = out.mesh.point(v);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw InputError(path, "vertex " + std::to_string(v.idx()),
-                       "a coordinate is not a finite number");
-  }
-  out.file_vertex_count = out.mesh.n_vertices();
-  out.file_vertex.resize(out.mesh.n_vertices());
-  for (std::size_t i = 0; i < out.file_vertex.size(); ++i) out.file_vertex[i] = std::uint32_t(i);
-  out.file_face.resize(out.mesh.n_faces());
-  for (std::size_t i = 0; i < out.file_face.size(); ++i) out.file_face[i] = std::uint32_t(i);
-  out.report.faces_in_file = out.mesh.n_faces();
-  if (out.mesh.n_faces() == 0) throw InputError(path, "", "no faces: the mesh is empty");
-}
-
 }  // namespace
 
 std::string lowercase_extension(const std::string& path) {
@@ -852,7 +803,7 @@ LoadedMesh read_mesh_file(const std::string& path) {
   out.path = path;
   if (ext == "om") {
     out.format = "om";
-    read_om(path, out);
+    detail::read_om(path, out);
     return out;
   }
   const bool ours = ext == "obj" || ext == "off" || ext == "ply" || ext == "stl";
