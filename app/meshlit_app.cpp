@@ -15,6 +15,7 @@
 #include <QSurfaceFormat>
 
 #include "app/main_window.hpp"
+#include "app/tool_main.hpp"
 #include "lighting/camera.hpp"
 #include "meshio/errors.hpp"
 
@@ -69,9 +70,7 @@ int main(int argc, char** argv) {
     } else if (a == "--show" && i + 1 < argc) {
       show = argv[++i];
     } else if (a == "--size" && i + 1 < argc) {
-      char extra = 0;
-      if (std::sscanf(argv[++i], "%dx%d%c", &width, &height, &extra) != 2 || width < 1 ||
-          height < 1 || width > 16384 || height > 16384) {
+      if (!meshlit::parse_size(argv[++i], width, height)) {
         std::fprintf(stderr, "meshlit: --size: expected WxH with each 1..16384, got '%s'\n",
                      argv[i]);
         return meshlit::kExitUsage;

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"uniform", "area", "angle", "max"}))
       ->capture_default_str();
   app.add_option("--crease", crease, "crease angle in degrees, 0..180 (180: no creases)")
-      ->check(CLI::Range(0.0, 180.0))
+      ->check(finite_range(0, 180))
       ->capture_default_str();
   return tool_main(app, argc, argv, [&] {
     NormalOptions o;

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   app.add_option("--vertex-normals", vertex, "uniform | area | angle | max | file")
       ->check(CLI::IsMember({"uniform", "area", "angle", "max", "file"}));
   app.add_option("--crease", crease, "crease angle, degrees (0..180)")
-      ->check(CLI::Range(0.0, 180.0));
+      ->check(finite_range(0, 180));
   app.add_option("--samples", samples, "multisamples, 0..4 (llvmpipe's maximum is 4)")
       ->check(CLI::Range(0, 4))
       ->capture_default_str();
@@ -107,9 +107,7 @@ int main(int argc, char** argv) {
     }
     if (!size.empty()) {
       int w = 0, h = 0;
-      char extra = 0;
-      if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 || h < 1 ||
-          w > 16384 || h > 16384) {
+      if (!parse_size(size, w, h)) {
         std::fprintf(stderr, "meshlit-shot: --size: expected WxH with each 1..16384, got '%s'\n",
                      size.c_str());
         return int(kExitUsage);

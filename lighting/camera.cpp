@@ -107,8 +107,11 @@ CameraPose resolve_camera(const Camera& camera, const Bounds& b, int width, int 
     pose.view_up = unit(rotated(up, axis, camera.elevation_degrees));
   }
   pose.position = pose.focal_point + offset / camera.zoom;
-  if (!finite(pose.position))
-    throw InputError(file, "camera.zoom", "the zoomed camera is too far for double precision");
+  const glm::dvec3 reach = glm::abs(pose.position);
+  if (!(std::max({reach.x, reach.y, reach.z}) <= 1e18))
+    throw InputError(file, camera.zoom < 1 ? "camera.zoom" : "camera.position",
+                     "the camera would be beyond 1e18 of the origin (rendering is single "
+                     "precision)");
   return pose;
 }
 

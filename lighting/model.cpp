@@ -21,8 +21,9 @@ glm::dmat4 model_matrix(const std::vector<TransformStep>& steps) {
   for (const TransformStep& s : steps) {
     switch (s.kind) {
       case TransformStep::Kind::rotate:
+        // By the largest component first: an axis of 1e-320 is a direction, not a NaN.
         m = glm::rotate(m, glm::radians(s.value.x),
-                        glm::normalize(glm::dvec3(s.value.y, s.value.z, s.value.w)));
+                        safe_normalize(glm::dvec3(s.value.y, s.value.z, s.value.w)));
         break;
       case TransformStep::Kind::translate:
         m = glm::translate(m, glm::dvec3(s.value));

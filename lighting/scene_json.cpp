@@ -5,10 +5,13 @@
 #include <functional>
 #include <initializer_list>
 
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
 #include "lighting/camera.hpp"
+#include "lighting/model.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/read.hpp"
 
@@ -233,6 +236,12 @@ Camera parse_camera(const Node& n) {
     if (!(r.x > 0 && r.y > r.x)) n.at("clipping_range").fail("[near, far] with 0 < near < far");
     c.clipping_range = std::array<double, 2>{r.x, r.y};
   }
+  auto within_reach = [&n](const char* key, const std::optional<glm::dvec3>& p) {
+    if (p && std::max({std::abs(p->x), std::abs(p->y), std::abs(p->z)}) > kMaxCoordinate)
+      n.at(key).fail("a point within 1e18 of the origin (rendering is single precision)");
+  };
+  within_reach("position", c.position);
+  within_reach("focal_point", c.focal_point);
   if (c.position && c.focal_point && *c.position == *c.focal_point)
     n.at("focal_point").fail("a focal point away from the camera position");
   if (c.position && c.focal_point && c.view_up) {
@@ -415,6 +424,20 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     const Node t = n.at("transform");
     const std::size_t k = t.array(0, 1000, "an array of transform steps");
     for (std::size_t i = 0; i < k; ++i) s.transform.push_back(parse_step(t.at(i)));
+    // Each step is valid alone; their product may still leave double (two scales of 1e300)
+    // or collapse (two of 1e-300): the normals need M's inverse.
+    const glm::dmat4 m = model_matrix(s.transform);
+    const glm::dmat3 linear(m);
+    const double det = glm::determinant(linear);
+    bool finite = std::isfinite(det) && det != 0;
+    const glm::dmat3 inv = finite ? glm::inverse(linear) : glm::dmat3(0);
+    for (int c = 0; c < 4 && finite; ++c)
+      for (int r = 0; r < 4; ++r) finite = finite && std::isfinite(m[c][r]);
+    for (int c = 0; c < 3 && finite; ++c)
+      for (int r = 0; r < 3; ++r) finite = finite && std::isfinite(inv[c][r]);
+    if (!finite)
+      t.fail("steps whose product is an invertible matrix in double precision (these overflow "
+             "or collapse it)");
   }
   if (n.has("shading"))
     s.shading = n.at("shading").choice<Shading>(

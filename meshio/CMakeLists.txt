@@ -1,13 +1,19 @@
 # meshlit::meshio: mesh files in and out, normals, mesh statistics, surface generators.
 # Depends on OpenMesh; VTK only for its .vtp/.vtk readers (read_vtk.cpp), privately.
 add_library(meshlit_meshio
+  atomic_file.cpp
   builder.cpp
+  errors.cpp
   generators.cpp
   info.cpp
   normal_error.cpp
   normals.cpp
   read.cpp
+  read_obj.cpp
+  read_off.cpp
   read_om.cpp
+  read_ply.cpp
+  read_stl.cpp
   read_vtk.cpp
   teapot.cpp
   write.cpp

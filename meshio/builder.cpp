@@ -8,23 +8,6 @@
 
 namespace meshlit {
 
-InputError::InputError(std::string file, std::string place, std::string cause)
-    : std::runtime_error(file + (place.empty() ? "" : ":" + place) + ": " + cause),
-      file_(std::move(file)),
-      place_(std::move(place)),
-      cause_(std::move(cause)) {}
-
-std::size_t available_memory() {
-  std::FILE* f = std::fopen("/proc/meminfo", "r");
-  if (!f) return 0;
-  char line[256];
-  std::size_t kb = 0;
-  while (std::fgets(line, sizeof line, f))
-    if (std::sscanf(line, "MemAvailable: %zu kB", &kb) == 1) break;
-  std::fclose(f);
-  return kb * 1024;
-}
-
 namespace detail {
 
 std::string Place::str() const {

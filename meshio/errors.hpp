@@ -4,12 +4,17 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace meshlit {
 
+// `text` with every control byte (below 0x20, and 0x7f) written as \xNN: what a file says
+// is echoed into a terminal, and an escape sequence from a hostile file must not act there.
+std::string printable(std::string_view text);
+
 // A file that cannot be read as asked: `file`, `place` ("line 12", "face 3", "byte 84",
 // "header", "" where the file as a whole is at fault) and `cause`. what() is the one line a
-// user sees: "FILE:PLACE: CAUSE" (or "FILE: CAUSE").
+// user sees: "FILE:PLACE: CAUSE" (or "FILE: CAUSE"), each part printable().
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::string place, std::string cause);
@@ -27,11 +32,29 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output that cannot be written (a missing folder, a full disk, not a regular file): not
+// bad input, exit code 1. what() is "FILE: CAUSE", FILE as the user named it.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(const std::string& file, const std::string& cause)
+      : std::runtime_error(file + ": " + cause), file_(file) {}
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
 // Memory the machine has available now, in bytes (MemAvailable; 0 when unknown), for the
 // limits that refuse work instead of exhausting it.
 std::size_t available_memory();
 
 // Exit codes shared by every meshlit command (documented in README.md).
-enum ExitCode : int { kExitOk = 0, kExitUsage = 2, kExitBadInput = 3, kExitRenderFailed = 4 };
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitOther = 1,  // anything else, among it an output that cannot be written (OutputError)
+  kExitUsage = 2,
+  kExitBadInput = 3,
+  kExitRenderFailed = 4
+};
 
 }  // namespace meshlit

@@ -180,3 +180,12 @@ add_test(NAME app_badUp COMMAND ${expect} 2 "--up: expected" $<TARGET_FILE:meshl
 add_test(NAME app_screenshotWithCameraFlags COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:meshlit>
   --screenshot ${CMAKE_CURRENT_BINARY_DIR}/app-top.png --size 160x120 --up +Z --view top --zoom 1.2 ${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj)
 set_tests_properties(app_badZoom app_badUp app_screenshotWithCameraFlags PROPERTIES LABELS app ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}")
+
+# Numbers on the command line are read whole (issue 10).
+add_test(NAME shot_sizeOverflowingInt COMMAND ${expect} 2 "--size: expected WxH" ${shot} ${cube} --size 4294967360x48 -o ${out}/x.png)
+add_test(NAME shot_sizeWithSpaces COMMAND ${expect} 2 "--size: expected WxH" ${shot} ${cube} --size " 64x 48" -o ${out}/x.png)
+add_test(NAME shot_creaseNotANumber COMMAND ${expect} 2 "--crease" ${shot} ${cube} --crease nan -o ${out}/x.png)
+add_test(NAME normals_creaseNotANumber COMMAND ${expect} 2 "--crease" $<TARGET_FILE:meshlit-normals> ${cube} --crease nan -o ${out}/x.obj)
+add_test(NAME app_sizeOverflowingInt COMMAND ${expect} 2 "--size: expected WxH" $<TARGET_FILE:meshlit> --size 4294967360x48 ${cube})
+set_tests_properties(shot_sizeOverflowingInt shot_sizeWithSpaces shot_creaseNotANumber normals_creaseNotANumber
+  app_sizeOverflowingInt PROPERTIES LABELS cli)

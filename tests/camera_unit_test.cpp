@@ -147,6 +147,15 @@ TEST(CameraErrors, cameraTooFarForDouble) {
   }
 }
 
+TEST(CameraErrors, aZoomThatPutsTheCameraBeyondSinglePrecision) {
+  try {
+    pose_of(R"({"zoom": 1e-30})");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "camera.zoom");
+  }
+}
+
 TEST(CameraFlags, upAxesAndVectors) {
   const std::pair<const char*, glm::dvec3> good[] = {
       {"+Z", {0, 0, 1}}, {"-y", {0, -1, 0}}, {"X", {1, 0, 0}}, {"0,0.5,2", {0, 0.5, 2}}};

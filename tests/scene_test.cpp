@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lighting/model.hpp"
 #include "lighting/mtl.hpp"
 #include "lighting/scene_json.hpp"
 #include "meshio/errors.hpp"
@@ -172,6 +173,14 @@ const BadScene kBadScenes[] = {
      "lights[0].spot.cutoff", "given twice"},
     {"keyTwiceInATransformStep", R"({"transform": [{"scale": [1, 1, 1]}, {"rotate": [1, 0, 0, 1], "rotate": [2, 0, 0, 1]}]})",
      "transform[1].rotate", "given twice"},
+    {"transformOverflows", R"({"transform": [{"scale": [1e300, 1, 1]}, {"scale": [1e300, 1, 1]}]})",
+     "transform", "invertible matrix in double precision"},
+    {"transformCollapses", R"({"transform": [{"scale": [1e-300, 1, 1]}, {"scale": [1e-300, 1, 1]}]})",
+     "transform", "invertible matrix in double precision"},
+    {"cameraBeyondSinglePrecision", R"({"camera": {"position": [1e300, 0, 0]}})", "camera.position",
+     "within 1e18"},
+    {"focalPointBeyondSinglePrecision", R"({"camera": {"focal_point": [0, -2e18, 0]}})",
+     "camera.focal_point", "within 1e18"},
     {"viewUnknown", R"({"camera": {"view": "side"}})", "camera.view", "\"front\" or \"back\""},
     {"zoomZero", R"({"camera": {"zoom": 0}})", "camera.zoom", "> 0"},
     {"zoomNegative", R"({"camera": {"zoom": -2}})", "camera.zoom", "> 0"},
@@ -276,6 +285,24 @@ TEST(SceneRead, aPngGivenAsASceneSaysSo) {
   } catch (const InputError& e) {
     EXPECT_NE(e.cause().find("not a JSON text"), std::string::npos) << e.what();
   }
+}
+
+TEST(SceneRead, aTinyRotationAxisIsADirection) {
+  // 1e-320 is a denormal: normalizing it the plain way underflows to NaN.
+  const Scene s = parse(R"({"transform": [{"rotate": [90, 1e-320, 0, 0]}]})");
+  const glm::dmat4 m = model_matrix(s.transform);
+  const glm::dvec4 y = m * glm::dvec4(0, 1, 0, 0);  // about +x, y turns to +z
+  EXPECT_NEAR(y.x, 0, 1e-15);
+  EXPECT_NEAR(y.y, 0, 1e-15);
+  EXPECT_NEAR(y.z, 1, 1e-15);
+}
+
+TEST(Messages, controlBytesFromAFileAreEscaped) {
+  const InputError e("evil\x1b[2J.obj", "line 3", "unknown keyword '\x1b]0;pwned\x07'");
+  const std::string w = e.what();
+  for (const char c : w) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 || c == 0x7f) << w;
+  EXPECT_EQ(w, "evil\\x1b[2J.obj:line 3: unknown keyword '\\x1b]0;pwned\\x07'");
+  EXPECT_EQ(e.file(), "evil\x1b[2J.obj") << "the raw name stays available to code";
 }
 
 TEST(SceneRead, theSameKeyInTwoObjectsIsFine) {
