@@ -1,0 +1,131 @@
+// meshlit's STL parser: binary (whenever the size matches its triangle count, whatever the
+// header says) and ASCII; corners with bit-identical coordinates are welded into one vertex.
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+#include "meshio/parsers.hpp"
+#include "meshio/text_cursor.hpp"
+
+namespace meshlit::detail {
+namespace {
+
+// STL lists each triangle's corners; corners with bit-identical coordinates are one vertex.
+class Welder {
+ public:
+  explicit Welder(MeshBuilder& b) : b_(b) {}
+  std::uint32_t vertex(double x, double y, double z, const Place& place) {
+    Key k{x + 0.0, y + 0.0, z + 0.0};  // +0.0 folds -0 into 0
+    auto [it, inserted] = map_.try_emplace(k, static_cast<std::uint32_t>(b_.vertex_count()));
+    if (inserted) b_.add_vertex(x, y, z, place);
+    return it->second;
+  }
+  void reserve(std::size_t n) { map_.reserve(n); }
+
+ private:
+  struct Key {
+    double x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = 1469598103934665603ull;
+      for (double d : {k.x, k.y, k.z}) {
+        std::uint64_t u;
+        std::memcpy(&u, &d, 8);
+        h = (h ^ u) * 1099511628211ull;
+        h ^= h >> 29;
+      }
+      return std::size_t(h);
+    }
+  };
+  MeshBuilder& b_;
+  std::unordered_map<Key, std::uint32_t, Hash> map_;
+};
+
+float read_le_float(const char* p) {
+  std::uint32_t u;
+  std::memcpy(&u, p, 4);
+  if constexpr (kBigEndianHost) u = __builtin_bswap32(u);
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+}  // namespace
+
+void read_stl(const std::string& bytes, MeshBuilder& b) {
+  const std::size_t size = bytes.size();
+  std::uint32_t count = 0;
+  if (size >= 84) {
+    std::memcpy(&count, bytes.data() + 80, 4);
+    if constexpr (kBigEndianHost) count = __builtin_bswap32(count);
+  }
+  const bool looks_ascii = size >= 5 && bytes.compare(0, 5, "solid") == 0;
+  if (size >= 84 && 84 + 50ull * count == size) {  // binary, whatever its header says
+    Welder w(b);
+    w.reserve(count / 2 + 3);
+    b.reserve(count / 2 + 3, count);
+    for (std::uint32_t t = 0; t < count; ++t) {
+      const char* rec = bytes.data() + 84 + 50ull * t + 12;  // skip the facet normal
+      std::uint32_t v[3];
+      for (int k = 0; k < 3; ++k)
+        v[k] = w.vertex(read_le_float(rec + 12 * k), read_le_float(rec + 12 * k + 4),
+                        read_le_float(rec + 12 * k + 8), Place{0, t});
+      b.add_face(v, 3, Place{0, t});
+    }
+    return;
+  }
+  if (!looks_ascii) {
+    if (size < 84)
+      throw InputError(
+          b.path(), "",
+          "truncated STL: " + std::to_string(size) + " bytes, shorter than a binary STL header");
+    throw InputError(b.path(), "header",
+                     "binary STL declares " + std::to_string(count) + " triangles (" +
+                         std::to_string(84 + 50ull * count) + " bytes) but the file has " +
+                         std::to_string(size) + " bytes");
+  }
+  TextCursor c(bytes, b.path());
+  Welder w(b);
+  std::uint32_t v[3];
+  int in_loop = -1;  // corners seen in the current loop, -1 outside a loop
+  bool in_solid = false, ended = false;
+  std::size_t loop_line = 0;
+  while (c.next_line()) {
+    if (c.at_line_end(false)) continue;
+    std::string_view kw = c.word();
+    if (kw == "solid") {
+      in_solid = true;
+    } else if (kw == "endsolid") {
+      ended = true;
+      in_solid = false;
+    } else if (kw == "facet" || kw == "endfacet") {
+      if (!in_solid) c.fail("'" + std::string(kw) + "' outside 'solid'");
+    } else if (kw == "outer") {
+      if (in_loop >= 0) c.fail("'outer loop' inside a loop");
+      in_loop = 0;
+      loop_line = c.line();
+    } else if (kw == "vertex") {
+      if (in_loop < 0) c.fail("'vertex' outside 'outer loop'");
+      double x = c.number("x coordinate"), y = c.number("y coordinate"),
+             z = c.number("z coordinate");
+      if (in_loop >= 3) c.fail("a facet with more than 3 vertices");
+      v[in_loop++] = w.vertex(x, y, z, c.place());
+    } else if (kw == "endloop") {
+      if (in_loop != 3)
+        c.fail("a facet with " + std::to_string(std::max(in_loop, 0)) + " vertices, expected 3");
+      b.add_face(v, 3, Place{loop_line, 0});
+      in_loop = -1;
+    } else {
+      c.fail("unexpected '" + std::string(kw) + "' in ASCII STL");
+    }
+  }
+  if (in_loop >= 0 || in_solid || !ended)
+    throw InputError(b.path(), c.place_str(), "truncated ASCII STL: file ends before 'endsolid'");
+}
+
+}  // namespace meshlit::detail
