@@ -22,6 +22,7 @@
 
 #include "app/offscreen.hpp"
 #include "contract.hpp"
+#include "offscreen_render.hpp"
 #include "lighting/scene_json.hpp"
 #include "lighting/vtk_scene.hpp"
 #include "meshio/generators.hpp"
@@ -55,27 +56,11 @@ struct Shot {
 };
 
 Shot shoot(const LoadedMesh& mesh, const Scene& s) {
-  OffscreenContext context(s.width, s.height);
-  vtkGenericOpenGLRenderWindow* window = context.window();
-  window->SetMultiSamples(0);
-  SceneView view;
-  window->AddRenderer(view.renderer());
-  const Material m = resolve(Material{}, s.material);
-  view.set_mesh(mesh, s);
-  view.set_scene(s, m, m, true);
-  window->Render();
-  return {read_rgb(window), s.width, s.height};
+  return {test::render_offscreen(mesh, s).rgb, s.width, s.height};
 }
 
 void save(const std::string& name, const Shot& shot) {
-  vtkNew<vtkImageData> data;
-  data->SetDimensions(shot.w, shot.h, 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::copy(shot.rgb.begin(), shot.rgb.end(), static_cast<unsigned char*>(data->GetScalarPointer()));
-  vtkNew<vtkPNGWriter> w;
-  w->SetFileName((::testing::TempDir() + name + "-render.png").c_str());
-  w->SetInputData(data);
-  w->Write();
+  test::write_rgb_png(::testing::TempDir() + name + "-render.png", shot.rgb, shot.w, shot.h);
 }
 
 // Pixel edges of a box whose edges fall between pixel centres: a pixel is covered when its
@@ -99,12 +84,6 @@ Scene scene_of(const std::string& fields, const char* name) {
       "material": {"emissive": [1, 1, 1, 1], "ambient": [0, 0, 0, 1], "diffuse": [0, 0, 0, 1]}, )" +
                          fields + "}",
                      name);
-}
-
-std::vector<contract::V3> points_of(const Mesh& m) {
-  std::vector<contract::V3> p;
-  for (auto v : m.vertices()) p.push_back({m.point(v)[0], m.point(v)[1], m.point(v)[2]});
-  return p;
 }
 
 // The unit sphere's disc, centred at the origin of model space, under the scene's transform.
@@ -154,7 +133,7 @@ class SphereDisc : public ::testing::TestWithParam<DiscCase> {};
 
 TEST_P(SphereDisc, sizeAndCentreFollowTheScene) {
   ExactSurface e = make_surface({Surface::sphere, 5, false, 1});
-  const std::vector<contract::V3> points = points_of(e.mesh);
+  const std::vector<contract::V3> points = test::points_of(e.mesh);
   const LoadedMesh sphere = as_loaded(std::move(e.mesh), "sphere");
   const Scene s = scene_of(GetParam().fields, GetParam().name);
   const contract::Camera c = contract::camera(s, points);
@@ -192,7 +171,7 @@ class TorusView : public ::testing::TestWithParam<TorusCase> {};
 
 TEST_P(TorusView, silhouetteIsTheProjectedMesh) {
   ExactSurface e = make_surface({Surface::torus, 48, false, 1});
-  const std::vector<contract::V3> points = points_of(e.mesh);
+  const std::vector<contract::V3> points = test::points_of(e.mesh);
   const LoadedMesh torus = as_loaded(std::move(e.mesh), "torus");
   const std::string fields = std::string(R"("size": [200, 150], "transform": [{"scale": [1.6, 1, 1]}],)") +
                              R"( "camera": {"view_up": [0, 0, 1], )" + GetParam().camera + "}";

@@ -31,6 +31,7 @@
 
 #include "app/offscreen.hpp"
 #include "contract.hpp"
+#include "offscreen_render.hpp"
 #include "image_compare.hpp"
 #include "lighting/model.hpp"
 #include "lighting/scene_json.hpp"
@@ -42,19 +43,6 @@
 using namespace meshlit;
 
 namespace {
-
-std::vector<unsigned char> ours(const LoadedMesh& mesh, const Scene& s) {
-  OffscreenContext context(s.width, s.height);
-  vtkGenericOpenGLRenderWindow* window = context.window();
-  window->SetMultiSamples(0);
-  SceneView view;
-  window->AddRenderer(view.renderer());
-  const Material m = resolve(Material{}, s.material);
-  view.set_mesh(mesh, s);
-  view.set_scene(s, m, m, true);
-  window->Render();
-  return read_rgb(window);
-}
 
 void gl_colour(GLenum face, GLenum what, const Rgba& c) {
   const GLfloat v[4] = {float(c.r), float(c.g), float(c.b), float(c.a)};
@@ -145,17 +133,6 @@ std::vector<unsigned char> fixed_function(const LoadedMesh& mesh, const Scene& s
   return rgb;
 }
 
-void save(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h) {
-  vtkNew<vtkImageData> data;
-  data->SetDimensions(w, h, 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(data->GetScalarPointer()));
-  vtkNew<vtkPNGWriter> wr;
-  wr->SetFileName(path.c_str());
-  wr->SetInputData(data);
-  wr->Write();
-}
-
 struct FixedCase {
   const char* name;
   const char* json;
@@ -206,7 +183,8 @@ TEST_P(FixedFunction, gouraudBlinnMatchesMesasOwnLighting) {
   s.height = 150;
   s.shading = Shading::gouraud;
   s.specular = Highlight::blinn;
-  const std::vector<unsigned char> a = ours(sphere, s), b = fixed_function(sphere, s);
+  const std::vector<unsigned char> a = test::render_offscreen(sphere, s).rgb,
+                                   b = fixed_function(sphere, s);
   const test::Difference d = test::interior_difference(a, b, s.width, s.height);
   const std::size_t n = d.channels;
   const double mean = d.mean;
@@ -215,9 +193,9 @@ TEST_P(FixedFunction, gouraudBlinnMatchesMesasOwnLighting) {
   ASSERT_GT(n, 5000u) << "the sphere is not in view";
   if (mean > 1.0 || worst > 3) {
     const std::string dir = ::testing::TempDir() + GetParam().name;
-    save(dir + "-meshlit.png", a, s.width, s.height);
-    save(dir + "-fixed-function.png", b, s.width, s.height);
-    save(dir + "-diff.png", diff, s.width, s.height);
+    test::write_rgb_png(dir + "-meshlit.png", a, s.width, s.height);
+    test::write_rgb_png(dir + "-fixed-function.png", b, s.width, s.height);
+    test::write_rgb_png(dir + "-diff.png", diff, s.width, s.height);
     ADD_FAILURE() << GetParam().name << ": mean " << mean << ", largest " << worst
                   << " (8-bit units); images " << dir << "-{meshlit,fixed-function,diff}.png";
   }

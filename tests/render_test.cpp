@@ -27,6 +27,7 @@
 
 #include "app/offscreen.hpp"
 #include "contract.hpp"
+#include "offscreen_render.hpp"
 #include "image_compare.hpp"
 #include "lighting/model.hpp"
 #include "lighting/scene_json.hpp"
@@ -54,39 +55,21 @@ struct Render {
 };
 
 Render render(const LoadedMesh& mesh, const Scene& scene) {
-  OffscreenContext context(scene.width, scene.height);
-  vtkGenericOpenGLRenderWindow* window = context.window();
-  window->SetMultiSamples(0);
-  SceneView view;
-  window->AddRenderer(view.renderer());
-  const Material front = resolve(Material{}, scene.material),
-                 back = resolve(front, scene.back_material);
-  view.set_mesh(mesh, scene);
-  view.set_scene(scene, front, back, true);
-  window->Render();
+  test::Rendered out = test::render_offscreen(mesh, scene);
   Render r;
   r.image.w = scene.width;
   r.image.h = scene.height;
-  r.image.rgb = read_rgb(window);
-  r.builds = view.stats().program_builds;
+  r.image.rgb = std::move(out.rgb);
+  r.builds = out.program_builds;
   return r;
 }
 
 std::vector<contract::V3> mesh_points(const LoadedMesh& m) {
-  std::vector<contract::V3> p;
-  for (auto v : m.mesh.vertices()) p.push_back({m.mesh.point(v)[0], m.mesh.point(v)[1], m.mesh.point(v)[2]});
-  return p;
+  return test::points_of(m.mesh);
 }
 
 void write_png(const std::string& path, const Image& im) {
-  vtkNew<vtkImageData> data;
-  data->SetDimensions(im.w, im.h, 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::copy(im.rgb.begin(), im.rgb.end(), static_cast<unsigned char*>(data->GetScalarPointer()));
-  vtkNew<vtkPNGWriter> w;
-  w->SetFileName(path.c_str());
-  w->SetInputData(data);
-  w->Write();
+  test::write_rgb_png(path, im.rgb, im.w, im.h);
 }
 
 // A square grid in the plane z = 0, [-1, 1]^2, facing +z.

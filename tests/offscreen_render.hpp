@@ -1,0 +1,61 @@
+#pragma once
+// The image checks' one way to get meshlit's picture of a scene: offscreen through OSMesa with
+// the real SceneView, as meshlit-shot draws it (no multisampling), and to save an image.
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderer.h>
+
+#include "app/offscreen.hpp"
+#include "contract.hpp"
+#include "lighting/vtk_scene.hpp"
+#include "meshio/mesh.hpp"
+
+namespace meshlit::test {
+
+struct Rendered {
+  std::vector<unsigned char> rgb;  // rows from the bottom, as VTK reads them
+  int program_builds = 0;
+};
+
+inline Rendered render_offscreen(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s) {
+  meshlit::OffscreenContext context(s.width, s.height);
+  vtkGenericOpenGLRenderWindow* window = context.window();
+  window->SetMultiSamples(0);
+  meshlit::SceneView view;
+  window->AddRenderer(view.renderer());
+  const meshlit::Material front = meshlit::resolve(meshlit::Material{}, s.material),
+                          back = meshlit::resolve(front, s.back_material);
+  view.set_mesh(mesh, s);
+  view.set_scene(s, front, back, true);
+  window->Render();
+  return {meshlit::read_rgb(window), view.stats().program_builds};
+}
+
+// 8-bit RGB rows from the bottom, as a PNG (for the images a failing check leaves behind).
+inline void write_rgb_png(const std::string& path, const std::vector<unsigned char>& rgb, int w,
+                          int h) {
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(w, h, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(data->GetScalarPointer()));
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(data);
+  writer->Write();
+}
+
+// The mesh's points, for the contract's camera.
+inline std::vector<contract::V3> points_of(const meshlit::Mesh& m) {
+  std::vector<contract::V3> p;
+  for (auto v : m.vertices()) p.push_back({m.point(v)[0], m.point(v)[1], m.point(v)[2]});
+  return p;
+}
+
+}  // namespace meshlit::test
