@@ -1,7 +1,7 @@
 # Unit tests (label "unit": no GL), and the commands run on real files (label "cli").
 include(GoogleTest)
 
-add_executable(meshio_tests normals_test.cpp read_test.cpp)
+add_executable(meshio_tests normals_test.cpp read_test.cpp atomic_file_test.cpp)
 target_link_libraries(meshio_tests PRIVATE meshlit::meshio GTest::gtest_main meshlit_warnings)
 target_compile_definitions(meshio_tests PRIVATE
   MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -39,7 +39,7 @@ add_test(NAME normals_writesObjWithCreases COMMAND ${expect} 0 "" $<TARGET_FILE:
   ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj -o ${out}/cube-creased.obj --vertex-normals angle --crease 60)
 add_test(NAME normals_badCrease COMMAND ${expect} 2 "--crease" $<TARGET_FILE:meshlit-normals>
   ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj -o ${out}/x.obj --crease 200)
-add_test(NAME normals_badOutputFolder COMMAND ${expect} 3 "cannot create" $<TARGET_FILE:meshlit-normals>
+add_test(NAME normals_badOutputFolder COMMAND ${expect} 1 "x.obj: cannot create: No such file or directory" $<TARGET_FILE:meshlit-normals>
   ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj -o ${out}/no/such/folder/x.obj)
 add_test(NAME gen_badResolution COMMAND ${expect} 2 "resolution" $<TARGET_FILE:meshlit-gen> torus --resolution 1 -o ${out}/t.obj)
 # meshlit-gen writes every format, and what it writes reads back.
@@ -189,3 +189,49 @@ add_test(NAME normals_creaseNotANumber COMMAND ${expect} 2 "--crease" $<TARGET_F
 add_test(NAME app_sizeOverflowingInt COMMAND ${expect} 2 "--size: expected WxH" $<TARGET_FILE:meshlit> --size 4294967360x48 ${cube})
 set_tests_properties(shot_sizeOverflowingInt shot_sizeWithSpaces shot_creaseNotANumber normals_creaseNotANumber
   app_sizeOverflowingInt PROPERTIES LABELS cli)
+
+# Outputs (issue 10, docs/reliability.md "Outputs"): a device, FIFO or directory is refused,
+# a symlink written through, a failed write keeps the old file and leaves nothing, and a
+# writer killed mid-write leaves nothing. Each case runs in a fresh folder of its own.
+set(gen $<TARGET_FILE:meshlit-gen>)
+set(normals $<TARGET_FILE:meshlit-normals>)
+set(killer ${CMAKE_CURRENT_SOURCE_DIR}/kill_during_write.sh)
+function(output_test name labels script)
+  set(dir ${out}/outputs/${name})
+  add_test(NAME ${name} COMMAND sh -c "rm -rf ${dir} && mkdir -p ${dir} && cd ${dir} && ${script}")
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 120)
+endfunction()
+# Only the names given are in the folder (nothing partial, no temporary).
+set(only "test \"$(ls -A | tr '\\n' ' ')\" =")
+output_test(out_genDevFullRefused cli "${expect} 1 '/dev/full: is a character device, not a regular file' ${gen} torus -o /dev/full && test -c /dev/full")
+output_test(out_normalsDevFullRefused cli "${expect} 1 '/dev/full: is a character device' ${normals} ${cube} -o /dev/full && test -c /dev/full")
+output_test(out_genLinkToDevFullRefused cli "ln -s /dev/full full.om && ${expect} 1 'full.om: is a character device' ${gen} torus -o full.om && test -c /dev/full && test -L full.om && ${only} 'full.om '")
+output_test(out_genFifoRefused cli "mkfifo f.obj && timeout 60 ${expect} 1 'f.obj: is a FIFO, not a regular file' ${gen} torus -o f.obj && test -p f.obj && ${only} 'f.obj '")
+output_test(out_normalsDirectoryRefused cli "mkdir d.ply && ${expect} 1 'd.ply: is a directory, not a regular file' ${normals} ${cube} -o d.ply && test -d d.ply && ${only} 'd.ply '")
+output_test(out_genFolderIsAFile cli "echo x > f && ${expect} 1 'f/x.obj: cannot create: Not a directory' ${gen} torus -o f/x.obj && ${only} 'f '")
+output_test(out_genSymlinkWrittenThrough cli "mkdir t && echo old > t/target.obj && ln -s t/target.obj link.obj && ${gen} torus -o link.obj && test -L link.obj && test \"$(readlink link.obj)\" = t/target.obj && head -c 19 t/target.obj | grep -q 'written by meshlit' && cd t && ${only} 'target.obj '")
+# Every format, on a real filesystem whose writes fail (a file size limit: EFBIG, no
+# privileges needed): exit 1 with one line, the old file kept, nothing else left.
+foreach(ext obj ply off stl om)
+  output_test(out_genWriteFailsKeepsOld_${ext} cli "echo good > x.${ext} && (ulimit -f 2; trap '' XFSZ; ${expect} 1 'x.${ext}: cannot write: File too large' ${gen} torus --resolution 100 -o x.${ext}) && test \"$(cat x.${ext})\" = good && ${only} 'x.${ext} '")
+endforeach()
+# A legal 249-character name, new and replaced, unnamed and hidden-name temporaries.
+string(REPEAT n 245 long)
+output_test(out_genLongestNames cli "for t in 0 1; do for k in 1 2; do MESHLIT_NO_TMPFILE=$t ${gen} cube -o ${long}.obj || exit 1; done; done && ${only} '${long}.obj '")
+# Killed mid-write (a 100 MB OBJ): SIGKILL and SIGTERM on the unnamed file, SIGTERM and
+# SIGINT on the hidden temporary (which a handler removes), leave nothing.
+output_test(out_genKilledLeavesNothing cli "${killer} KILL open k ok.obj ${gen} torus --resolution 1000 -o k/ok.obj && ${killer} TERM open k ok.obj ${gen} torus --resolution 1000 -o k/ok.obj")
+output_test(out_genTerminatedLeavesNoTemporary cli "${killer} TERM open k ok.obj env MESHLIT_NO_TMPFILE=1 ${gen} torus --resolution 1000 -o k/ok.obj && ${killer} INT open k ok.obj env MESHLIT_NO_TMPFILE=1 ${gen} torus --resolution 1000 -o k/ok.obj")
+
+# Hostile files (issue 10): 200 seeded byte-mutants of one valid file per format the user can
+# open, through meshlit-info (meshes) and meshlit-shot (scenes). Only exit 0 or 3 is allowed:
+# a crash, an abort, a sanitizer report, exit 1 or a 10 s timeout fails, and the mutant is kept
+# in build/tests/mutants/failed/. In the sanitizer build (.ci/run) the same test runs under ASan.
+set(mutate ${CMAKE_CURRENT_SOURCE_DIR}/mutant_smoke.sh ${PROJECT_SOURCE_DIR}/scripts/mutants.py)
+add_test(NAME mutants_everyMeshFormat COMMAND ${mutate} ${out}/mutants-mesh 200 1 --files
+  ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj ${td}/ok_cube.off ${td}/ok_cube_ascii.ply ${td}/ok_cube_binary_le.ply
+  ${td}/ok_cube_binary_be_float.ply ${td}/ok_cube_ascii.stl ${td}/ok_cube_binary.stl ${td}/ok_polys.vtp ${td}/ok_strip.vtk
+  -- $<TARGET_FILE:meshlit-info> {})
+add_test(NAME mutants_scene COMMAND ${mutate} ${out}/mutants-scene 200 2 --files ${scenes}/spotlight.json
+  -- env -u DISPLAY ${shot} ${cube} --scene {} --size 32x24 -o ${out}/mutant.png)
+set_tests_properties(mutants_everyMeshFormat mutants_scene PROPERTIES LABELS cli TIMEOUT 900)
