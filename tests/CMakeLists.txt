@@ -209,7 +209,7 @@ output_test(out_genLinkToDevFullRefused cli "ln -s /dev/full full.om && ${expect
 output_test(out_genFifoRefused cli "mkfifo f.obj && timeout 60 ${expect} 1 'f.obj: is a FIFO, not a regular file' ${gen} torus -o f.obj && test -p f.obj && ${only} 'f.obj '")
 output_test(out_normalsDirectoryRefused cli "mkdir d.ply && ${expect} 1 'd.ply: is a directory, not a regular file' ${normals} ${cube} -o d.ply && test -d d.ply && ${only} 'd.ply '")
 output_test(out_genFolderIsAFile cli "echo x > f && ${expect} 1 'f/x.obj: cannot create: Not a directory' ${gen} torus -o f/x.obj && ${only} 'f '")
-output_test(out_genSymlinkWrittenThrough cli "mkdir t && echo old > t/target.obj && ln -s t/target.obj link.obj && ${gen} torus -o link.obj && test -L link.obj && test \"$(readlink link.obj)\" = t/target.obj && head -c 19 t/target.obj | grep -q 'written by meshlit' && cd t && ${only} 'target.obj '")
+output_test(out_genSymlinkWrittenThrough cli "mkdir t && echo old > t/target.obj && ln -s t/target.obj link.obj && ${gen} torus -o link.obj && test -L link.obj && test \"$(readlink link.obj)\" = t/target.obj && head -n 1 t/target.obj | grep -q 'written by meshlit' && cd t && ${only} 'target.obj '")
 # Every format, on a real filesystem whose writes fail (a file size limit: EFBIG, no
 # privileges needed): exit 1 with one line, the old file kept, nothing else left.
 foreach(ext obj ply off stl om)
@@ -235,3 +235,6 @@ add_test(NAME mutants_everyMeshFormat COMMAND ${mutate} ${out}/mutants-mesh 200 
 add_test(NAME mutants_scene COMMAND ${mutate} ${out}/mutants-scene 200 2 --files ${scenes}/spotlight.json
   -- env -u DISPLAY ${shot} ${cube} --scene {} --size 32x24 -o ${out}/mutant.png)
 set_tests_properties(mutants_everyMeshFormat mutants_scene PROPERTIES LABELS cli TIMEOUT 900)
+# Control bytes a file holds are written as \xNN in the message, never sent to the terminal.
+add_test(NAME info_controlBytesEscaped COMMAND sh -c "$<TARGET_FILE:meshlit-info> ${td}/bad_escape_sequence.obj 2>&1 >/dev/null | grep -q 'found .\\\\x1b\\[2J' && ! ($<TARGET_FILE:meshlit-info> ${td}/bad_escape_sequence.obj 2>&1 | grep -q \"$(printf '\\033')\")")
+set_tests_properties(info_controlBytesEscaped PROPERTIES LABELS cli)
