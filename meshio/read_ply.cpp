@@ -184,8 +184,12 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   const PlyElement* vertex_el = nullptr;
   const PlyElement* face_el = nullptr;
   for (const PlyElement& e : elements) {
-    if (e.name == "vertex") vertex_el = &e;
-    if (e.name == "face") face_el = &e;
+    for (auto [name, el] : {std::pair{"vertex", &vertex_el}, std::pair{"face", &face_el}}) {
+      if (e.name != name) continue;
+      // A second one would be read past and its entries silently lost.
+      if (*el) throw InputError(b.path(), "header", "PLY has two '" + e.name + "' elements");
+      *el = &e;
+    }
   }
   if (!vertex_el) throw InputError(b.path(), "header", "PLY has no 'vertex' element");
   auto prop_index = [](const PlyElement& e, const char* name) {
@@ -223,13 +227,34 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   std::vector<Vec3d> fn;
   std::size_t nv_file = vertex_el->count;
 
-  auto handle_face = [&](std::size_t fi, const Place& place) {
+  // The elements may come in any order. Faces before the vertices (their indices are checked
+  // against the vertex count of the header) wait in `pending` until every vertex and normal
+  // has been read; faces after the vertices go in at once.
+  const bool faces_first = face_el && face_el < vertex_el;
+  struct PendingFace {
+    std::size_t first, count;
+    Place place;
+  };
+  std::vector<std::uint32_t> pending_corners;
+  std::vector<PendingFace> pending;
+  auto add_face = [&](const std::uint32_t* corners, std::size_t n, const Place& place) {
     if (has_normals) {
-      fn.resize(idx.size());
-      for (std::size_t i = 0; i < idx.size(); ++i) fn[i] = vertex_normals[idx[i]];
+      fn.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (corners[i] >= vertex_normals.size()) b.bad_index(corners[i], place);
+        fn[i] = vertex_normals[corners[i]];
+      }
     }
-    (void)fi;
-    b.add_face(idx.data(), idx.size(), place, has_normals ? fn.data() : nullptr);
+    b.add_face(corners, n, place, has_normals ? fn.data() : nullptr);
+  };
+  auto handle_face = [&](const Place& place) {
+    if (!faces_first) return add_face(idx.data(), idx.size(), place);
+    pending.push_back({pending_corners.size(), idx.size(), place});
+    pending_corners.insert(pending_corners.end(), idx.begin(), idx.end());
+  };
+  auto add_pending_faces = [&] {
+    for (const PendingFace& f : pending)
+      add_face(pending_corners.data() + f.first, f.count, f.place);
   };
   auto check_index = [&](double v, const Place& place) -> std::uint32_t {
     if (!(v >= 0 && v < double(nv_file))) {  // NaN fails too, before any cast
@@ -277,10 +302,11 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
             vertex_normals.emplace_back(row[std::size_t(inx)], row[std::size_t(iny)],
                                         row[std::size_t(inz)]);
         } else if (is_face) {
-          handle_face(k, c.place());
+          handle_face(c.place());
         }
       }
     }
+    add_pending_faces();
     return;
   }
 
@@ -309,7 +335,7 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
                         Place{0, k});
           idx[i] = u;
         }
-        handle_face(k, Place{0, k});
+        handle_face(Place{0, k});
       }
       continue;
     }
@@ -338,10 +364,11 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
           vertex_normals.emplace_back(row[std::size_t(inx)], row[std::size_t(iny)],
                                       row[std::size_t(inz)]);
       } else if (is_face) {
-        handle_face(k, Place{0, k});
+        handle_face(Place{0, k});
       }
     }
   }
+  add_pending_faces();
 }
 
 }  // namespace meshlit::detail

@@ -425,6 +425,147 @@ TEST(ReadObj, CrlfLineEndingsReadLikeLf) {
   EXPECT_TRUE(crlf.report.messages.empty()) << joined(crlf.report.messages);
 }
 
+// ---------------------------------------------------------------- PLY elements in any order
+
+// The normal each cube vertex has in ok_face_before_vertex_normals_*.ply and cube_ply(): the
+// signs of its corner, seen from the cube's centre.
+Vec3d cube_corner_sign(std::size_t v) {
+  const Vec3d centre(1.125, -0.625, 3.125);
+  Vec3d n;
+  for (int k = 0; k < 3; ++k) n[k] = cube_points()[v][k] < centre[k] ? -1.0 : 1.0;
+  return n;
+}
+
+// file_corner_normals of the cube read with those normals: each quad's corners in order.
+std::vector<Vec3d> cube_corner_normals() {
+  std::vector<Vec3d> out;
+  for (const auto& q : kCubeQuads)
+    for (std::uint32_t v : q) out.push_back(cube_corner_sign(v));
+  return out;
+}
+
+void expect_cube_with_corner_normals(const LoadedMesh& m) {
+  ASSERT_EQ(m.mesh.n_vertices(), cube_points().size());
+  for (std::size_t v = 0; v < cube_points().size(); ++v) EXPECT_EQ(point(m, v), cube_points()[v]);
+  EXPECT_EQ(file_faces(m), kCubeQuads);
+  EXPECT_EQ(m.file_face, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(m.file_corner_normals, cube_corner_normals());
+  EXPECT_FALSE(m.report.changed()) << joined(m.report.messages);
+}
+
+// The cube as a PLY in memory: `format` as in its header, the elements in `order` (some of
+// "vertex", "face" and "edge", an element the reader skips), each vertex x y z nx ny nz in
+// float, the face lists' counts of `count_type` ("uchar" takes the reader's direct path for
+// binary faces, "uint" its general one) and int32 indices.
+std::string cube_ply(const std::string& format, const std::vector<std::string>& order,
+                     const std::string& count_type) {
+  const bool ascii = format == "ascii";
+  const bool swap = (format == "binary_big_endian") != (__BYTE_ORDER__ == __ORDER_BIG_ENDIAN__);
+  std::string head = "ply\nformat " + format + " 1.0\n", body;
+  auto put = [&](const void* p, std::size_t n) {
+    std::string b(static_cast<const char*>(p), n);
+    if (swap) std::reverse(b.begin(), b.end());
+    body += b;
+  };
+  auto put_float = [&](double x) {
+    const float f = static_cast<float>(x);
+    if (ascii)
+      body += g9(x) + " ";
+    else
+      put(&f, 4);
+  };
+  auto put_int = [&](std::uint32_t i, const std::string& type) {
+    const std::uint8_t u8 = static_cast<std::uint8_t>(i);
+    if (ascii)
+      body += std::to_string(i) + " ";
+    else if (type == "uchar")
+      put(&u8, 1);
+    else
+      put(&i, 4);
+  };
+  auto end_entry = [&] {
+    if (ascii) body += "\n";
+  };
+  for (const std::string& e : order) {
+    if (e == "vertex") {
+      head += "element vertex 8\n";
+      for (const char* p : {"x", "y", "z", "nx", "ny", "nz"})
+        head += std::string("property float ") + p + "\n";
+      for (std::size_t v = 0; v < 8; ++v) {
+        for (int k = 0; k < 3; ++k) put_float(cube_points()[v][k]);
+        for (int k = 0; k < 3; ++k) put_float(cube_corner_sign(v)[k]);
+        end_entry();
+      }
+    } else if (e == "face") {
+      head += "element face 6\nproperty list " + count_type + " int vertex_indices\n";
+      for (const auto& q : kCubeQuads) {
+        put_int(std::uint32_t(q.size()), count_type);
+        for (std::uint32_t v : q) put_int(v, "int");
+        end_entry();
+      }
+    } else {
+      head += "element edge 2\nproperty int vertex1\nproperty int vertex2\n";
+      for (std::uint32_t i : {0u, 1u}) {
+        put_int(i, "int");
+        put_int(i + 1, "int");
+        end_entry();
+      }
+    }
+  }
+  return head + "end_header\n" + body;
+}
+
+struct PlyOrderFileCase {
+  const char* name;
+  const char* file;
+  const char* format;
+};
+void PrintTo(const PlyOrderFileCase& c, std::ostream* os) {
+  *os << c.file;
+}
+
+// Faces before vertices, with normals: the faces' corners used to look their normal up
+// before any vertex was read (SIGSEGV).
+const PlyOrderFileCase kPlyOrderFiles[] = {
+    {"faceBeforeVertexWithNormalsAscii", "ok_face_before_vertex_normals_ascii.ply", "ply-ascii"},
+    {"faceBeforeVertexWithNormalsBinary", "ok_face_before_vertex_normals_binary.ply",
+     "ply-binary-le"},
+};
+
+class PlyElementOrder : public ::testing::TestWithParam<PlyOrderFileCase> {};
+
+TEST_P(PlyElementOrder, readsTheCubeWithItsNormals) {
+  const PlyOrderFileCase& c = GetParam();
+  const LoadedMesh m = meshlit::read_mesh_file(data(c.file));
+  EXPECT_EQ(m.format, c.format);
+  expect_cube_with_corner_normals(m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, PlyElementOrder, ::testing::ValuesIn(kPlyOrderFiles),
+                         [](const ::testing::TestParamInfo<PlyOrderFileCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+// Every order of vertex, face and a skipped element, in every PLY format, by both of the
+// binary reader's face paths: the same cube, the same normals.
+TEST(PlyElementOrderInMemory, everyOrderEveryFormatReadsTheSameCube) {
+  std::vector<std::string> order = {"edge", "face", "vertex"};  // sorted: the first permutation
+  int orders = 0;
+  do {
+    ++orders;
+    for (const char* format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+      for (const char* count_type : {"uchar", "uint"}) {
+        SCOPED_TRACE(std::string(format) + ", counts " + count_type + ", elements " + order[0] +
+                     " " + order[1] + " " + order[2]);
+        const LoadedMesh m =
+            meshlit::read_mesh_bytes(cube_ply(format, order, count_type), "ply", "cube.ply");
+        expect_cube_with_corner_normals(m);
+      }
+    }
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_EQ(orders, 6);
+}
+
 // ---------------------------------------------------------------- VTK polydata
 
 TEST(ReadVtk, XmlPolyDataKeepsPolygonsAndDoubles) {
@@ -499,6 +640,8 @@ const BadCase kBad[] = {
     {"ObjPlusMinusSign", "bad_plus_minus.obj", "line 2", "'+-1'"},
     {"OffFractionalIndex", "bad_fractional_index.off", "line 6", "'2.5'"},
     {"PlyFractionalCount", "bad_fractional_count.ply", "line 3", "'3.5'"},
+    // A second face element used to be read past, its faces lost without a word.
+    {"PlyTwoFaceElements", "bad_two_face_elements.ply", "header", "two 'face' elements"},
     {"StlTriangleCountDisagreesWithSize", "bad_count.stl", "header", "declares 13 triangles"},
     {"StlAsciiTruncatedBeforeEndsolid", "bad_truncated_ascii.stl", "line 11", "endsolid"},
     {"StlFacetWithFourVertices", "bad_four_vertices.stl", "line 7", "more than 3 vertices"},

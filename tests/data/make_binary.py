@@ -13,6 +13,8 @@ the output is the same on every machine (explicit byte orders, no timestamps).
   bad_face_index_binary.ply binary PLY whose face 1 names vertex 7 of 3
   bad_count.stl           binary STL declaring 13 triangles but holding 12
   bad_version.om          an OM header ('OM', 'P') with a version no OpenMesh supports
+  ok_face_before_vertex_normals_binary.ply  the cube, binary little-endian, its face element
+                          before its vertex element, x y z nx ny nz per vertex
 """
 
 import os
@@ -104,6 +106,28 @@ def main():
     text = open(os.path.join(HERE, "obj_features.obj"), "rb").read()
     assert b"\r" not in text
     write("obj_crlf.obj", text.replace(b"\n", b"\r\n"))
+
+    # Elements in any order: the faces first (their indices name vertices not read yet), each
+    # vertex with a normal, as in ok_face_before_vertex_normals_ascii.ply.
+    centre = (1.125, -0.625, 3.125)
+    corner_normals = [tuple(-1.0 if p[k] < centre[k] else 1.0 for k in range(3))
+                      for p in CUBE_POINTS]
+    header = (
+        "ply\n"
+        "format binary_little_endian 1.0\n"
+        "comment meshlit test, written by make_binary.py: faces before vertices\n"
+        "element face 6\n"
+        "property list uchar int vertex_indices\n"
+        "element vertex 8\n"
+        "property float x\nproperty float y\nproperty float z\n"
+        "property float nx\nproperty float ny\nproperty float nz\n"
+        "end_header\n").encode("ascii")
+    body = bytearray()
+    for f in CUBE_QUADS:
+        body += struct.pack("<B", len(f)) + struct.pack("<%di" % len(f), *f)
+    for p, n in zip(CUBE_POINTS, corner_normals):
+        body += struct.pack("<6f", *(p + n))
+    write("ok_face_before_vertex_normals_binary.ply", header + bytes(body))
 
     # Bad files.
     full = ply_header("binary_little_endian", 8, 6, "float") + \
