@@ -1,55 +1,20 @@
 #include "meshio/write.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <memory>
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
-
-#include <unistd.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include "meshio/atomic_file.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/read.hpp"
 
 namespace meshlit {
 namespace {
-
-// A temporary file beside `path`, renamed over it by commit(); removed if never committed.
-class AtomicFile {
- public:
-  explicit AtomicFile(const std::string& path, const std::string& suffix = "")
-      : path_(path), tmp_(path + ".partial-" + std::to_string(::getpid()) + suffix) {}
-  ~AtomicFile() {
-    if (f_) std::fclose(f_);
-    if (!committed_) std::remove(tmp_.c_str());
-  }
-  std::FILE* open() {
-    f_ = std::fopen(tmp_.c_str(), "wb");
-    if (!f_) throw InputError(path_, "", std::string("cannot create: ") + std::strerror(errno));
-    return f_;
-  }
-  const std::string& tmp() const { return tmp_; }
-  void commit() {
-    if (f_) {
-      const bool bad = std::ferror(f_) != 0;
-      const int closed = std::fclose(f_);
-      f_ = nullptr;
-      if (bad || closed != 0)
-        throw InputError(path_, "", std::string("cannot write: ") + std::strerror(errno));
-    }
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-      throw InputError(path_, "", std::string("cannot replace: ") + std::strerror(errno));
-    committed_ = true;
-  }
-
- private:
-  std::string path_, tmp_;
-  std::FILE* f_ = nullptr;
-  bool committed_ = false;
-};
 
 // The vertices a file is written with: the file's own (LoadedMesh::file_vertex_count of them,
 // in its order; the loader's copies are written as the vertex they copy), then, where normals
@@ -186,16 +151,35 @@ void write_stl(std::FILE* f, const FaceTable& t, const Normals<double>* n) {
 
 void write_mesh_file(const std::string& path, const LoadedMesh& m, const FaceTable& t,
                      const Normals<double>* n) {
+  check_output(path);  // a device, FIFO or directory is refused before its extension is read
   const std::string ext = lowercase_extension(path);
   if (ext == "om") {
-    AtomicFile out(path, ".om");
-    if (!OpenMesh::IO::write_mesh(m.mesh, out.tmp()))
-      throw InputError(path, "", "OpenMesh could not write the OM file");
+    AtomicFile out(path);  // refuses what cannot be an output before any work
+    // OpenMesh writes into memory; its result and the stream are checked, then the bytes go
+    // out through AtomicFile. Its "#bytes written" line on std::clog is kept off stderr.
+    std::ostringstream bytes;
+    bool ok = false;
+    {
+      std::ostringstream log;
+      std::streambuf* const old = std::clog.rdbuf(log.rdbuf());
+      try {
+        ok = OpenMesh::IO::write_mesh(m.mesh, bytes, ".om", OpenMesh::IO::Options::Binary);
+      } catch (...) {
+        std::clog.rdbuf(old);
+        throw;
+      }
+      std::clog.rdbuf(old);
+    }
+    if (!ok || !bytes) throw OutputError(path, "OpenMesh could not write the OM file");
+    const std::string data = bytes.str();
+    out.write(data.data(), data.size());
     out.commit();
     return;
   }
   if (ext != "obj" && ext != "ply" && ext != "off" && ext != "stl")
-    throw InputError(path, "", "cannot write '." + ext + "' (expected .obj .ply .off .stl .om)");
+    throw InputError(path, "",
+                     (ext.empty() ? std::string("no extension") : "cannot write '." + ext + "'") +
+                         " (expected .obj .ply .off .stl .om)");
   // A programming error, checked in every build: normals from a table of the bare mesh would
   // give the loader's copies normals of their own, and crease slots past the file's vertices.
   if (m.file_vertex.size() != t.vertex_count() ||
@@ -204,7 +188,7 @@ void write_mesh_file(const std::string& path, const LoadedMesh& m, const FaceTab
         "write_mesh_file: the table is not this mesh's (normals need face_table(LoadedMesh))");
   const OutVertices vertices{m, t, n};
   AtomicFile out(path);
-  std::FILE* f = out.open();
+  std::FILE* f = out.stream();  // every write's error is kept and reported by commit()
   if (ext == "obj") write_obj(f, vertices);
   if (ext == "ply") write_ply(f, vertices);
   if (ext == "off") write_off(f, m, t);

@@ -17,8 +17,10 @@
 //         it refused on the file's vertices, so the loader's copies stay separate vertices.
 // Normals must come from a table built with face_table(const LoadedMesh&, ...), else
 // std::invalid_argument (a programming error, not bad input).
-// The output is written whole or not at all: to a temporary file beside it, then renamed.
-// Errors are InputError naming the output (unknown extension, cannot create or write).
+// The output is written whole or not at all, through AtomicFile (atomic_file.hpp): a device,
+// FIFO, socket or directory is refused, a symlink written through, every write checked.
+// An unknown extension is InputError; an output that cannot be written is OutputError, both
+// naming the output.
 
 #include <string>
 

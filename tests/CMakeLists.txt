@@ -238,3 +238,7 @@ set_tests_properties(mutants_everyMeshFormat mutants_scene PROPERTIES LABELS cli
 # Control bytes a file holds are written as \xNN in the message, never sent to the terminal.
 add_test(NAME info_controlBytesEscaped COMMAND sh -c "$<TARGET_FILE:meshlit-info> ${td}/bad_escape_sequence.obj 2>&1 >/dev/null | grep -q 'found .\\\\x1b\\[2J' && ! ($<TARGET_FILE:meshlit-info> ${td}/bad_escape_sequence.obj 2>&1 | grep -q \"$(printf '\\033')\")")
 set_tests_properties(info_controlBytesEscaped PROPERTIES LABELS cli)
+# A real full disk: a 64 KiB tmpfs, where mounting is allowed (root); elsewhere it reports
+# itself skipped (exit 77), label "root".
+add_test(NAME out_fullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${expect} ${gen})
+set_tests_properties(out_fullDisk PROPERTIES LABELS "cli;root" SKIP_RETURN_CODE 77 TIMEOUT 120)

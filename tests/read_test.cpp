@@ -979,9 +979,10 @@ TEST(WriteFailure, IntoAMissingDirectoryThrowsAndLeavesNoFile) {
   try {
     meshlit::write_mesh_file(out, m, t, nullptr);
     ADD_FAILURE() << "wrote " << out;
-  } catch (const InputError& e) {
+  } catch (const meshlit::OutputError& e) {  // an output, not bad input: exit 1
     EXPECT_EQ(e.file(), out);
-    EXPECT_NE(e.cause().find("cannot create"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot create: No such file"), std::string::npos)
+        << e.what();
   }
   EXPECT_FALSE(fs::exists(out));
   EXPECT_TRUE(dir.names().empty()) << "nothing appears, not even the directory";
@@ -1006,25 +1007,27 @@ TEST(WriteFailure, ADirectoryInTheWayIsNotClobbered) {
   try {
     meshlit::write_mesh_file(out, m, t, nullptr);
     ADD_FAILURE() << "replaced the directory " << out;
-  } catch (const InputError& e) {
+  } catch (const meshlit::OutputError& e) {
     EXPECT_EQ(e.file(), out);
-    EXPECT_NE(e.cause().find("cannot replace"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is a directory, not a regular file"), std::string::npos)
+        << e.what();
   }
   EXPECT_TRUE(fs::is_directory(out));
   EXPECT_EQ(read_text(out + "/keep.txt"), "keep me\n");
   EXPECT_EQ(dir.names(), std::vector<std::string>{"in_the_way.obj"}) << "no partial file left";
 }
 
-TEST(WriteFailure, AFailedWriteKeepsTheExistingFile) {
-  // An existing output whose name leaves no room for the temporary file's suffix: creating
-  // the temporary fails, and the old file must survive untouched.
+TEST(WriteFailure, ALongestNameIsReplacedAndNoTemporaryLeft) {
+  // An existing output whose name leaves no room for a temporary's suffix: the temporary's
+  // name is shortened, never the output's (a failed write keeping the old file is in
+  // atomic_file_test.cpp, on a filesystem whose writes fail).
   ScratchDir dir;
   const LoadedMesh m = polygon_of_256();
   const FaceTable t = meshlit::face_table(m.mesh);
   const std::string out = dir.file(std::string(250, 'k') + ".ply");
   write_text(out, "the previous output\n");
-  EXPECT_THROW(meshlit::write_mesh_file(out, m, t, nullptr), InputError);
-  EXPECT_EQ(read_text(out), "the previous output\n");
+  meshlit::write_mesh_file(out, m, t, nullptr);
+  EXPECT_EQ(meshlit::read_mesh_file(out).mesh.n_faces(), 1u);
   EXPECT_EQ(dir.names(), std::vector<std::string>{std::string(250, 'k') + ".ply"})
       << "no partial file left";
 }
