@@ -1,6 +1,8 @@
 // meshlit-info MESH: what a person inspecting a mesh wants to know, before looking at it.
 
 #include <cstdio>
+#include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +14,18 @@ using namespace meshlit;
 
 namespace {
 
-void print_text(const LoadedMesh& m, const MeshInfo& i) {
+std::string optional_number(const std::optional<double>& v) {
+  if (!v) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", *v);
+  return buf;
+}
+
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+void print_text(const LoadedMesh& m, const MeshInfo& i, bool components) {
   std::printf("mesh          %s (%s)\n", m.path.c_str(), m.format.c_str());
   std::printf("vertices      %zu\n", i.vertices);
   std::printf("faces         %zu  (", i.faces);
@@ -44,6 +57,29 @@ void print_text(const LoadedMesh& m, const MeshInfo& i) {
                 i.max_newell_cross_degrees, i.max_newell_cross_face, i.faces_over_1_degree);
   else
     std::printf("newell/cross  agree on every face\n");
+  std::printf("components    %zu\n", i.components.size());
+  std::printf("boundary      %zu loops\n", i.boundary_loops);
+  std::printf("area          %.12g\n", i.area);
+  if (i.volume)
+    std::printf("volume        %.12g\n", *i.volume);
+  else
+    std::printf("volume        - (not closed and consistently wound)\n");
+  std::printf("euler         %lld (V - E + F over the %zu vertices faces use)\n",
+              i.euler_characteristic(), i.used_vertices);
+  if (i.genus)
+    std::printf("genus         %lld\n", *i.genus);
+  else
+    std::printf("genus         - (not closed, manifold and consistently wound)\n");
+  if (components) {
+    std::printf("  component  first face  faces  boundary loops  area  volume  closed  winding\n");
+    for (std::size_t k = 0; k < i.components.size(); ++k) {
+      const ComponentInfo& c = i.components[k];
+      std::printf("  %zu  %zu  %zu  %zu  %.12g  %s  %s  %s\n", k, c.first_face, c.faces,
+                  c.boundary_loops, c.area, optional_number(c.volume).c_str(),
+                  c.closed() ? "closed" : "open",
+                  c.winding_consistent() ? "consistent" : "inconsistent");
+    }
+  }
   const LoadReport& r = m.report;
   if (r.changed() || !r.messages.empty()) {
     std::printf(
@@ -55,11 +91,11 @@ void print_text(const LoadedMesh& m, const MeshInfo& i) {
   if (r.messages_suppressed) std::printf("  ... and %zu more\n", r.messages_suppressed);
 }
 
-nlohmann::json to_json(const LoadedMesh& m, const MeshInfo& i) {
+nlohmann::json to_json(const LoadedMesh& m, const MeshInfo& i, bool components) {
   nlohmann::json sizes = nlohmann::json::object();
   for (auto [size, count] : i.polygon_sizes) sizes[std::to_string(size)] = count;
   const LoadReport& r = m.report;
-  return {{"mesh", m.path},
+  nlohmann::json out = {{"mesh", m.path},
           {"format", m.format},
           {"vertices", i.vertices},
           {"faces", i.faces},
@@ -80,6 +116,12 @@ nlohmann::json to_json(const LoadedMesh& m, const MeshInfo& i) {
           {"max_newell_cross_degrees", i.max_newell_cross_degrees},
           {"max_newell_cross_face", i.max_newell_cross_face},
           {"faces_over_1_degree", i.faces_over_1_degree},
+          {"components", i.components.size()},
+          {"boundary_loops", i.boundary_loops},
+          {"area", i.area},
+          {"volume", optional_json(i.volume)},
+          {"euler_characteristic", i.euler_characteristic()},
+          {"genus", i.genus ? nlohmann::json(*i.genus) : nlohmann::json(nullptr)},
           {"loader",
            {{"faces_in_file", r.faces_in_file},
             {"faces_dropped", r.faces_dropped},
@@ -87,6 +129,25 @@ nlohmann::json to_json(const LoadedMesh& m, const MeshInfo& i) {
             {"faces_split_off", r.faces_split_off},
             {"vertices_duplicated", r.vertices_duplicated},
             {"messages", r.messages}}}};
+  if (components) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const ComponentInfo& c : i.components)
+      list.push_back({{"first_face", c.first_face},
+                      {"faces", c.faces},
+                      {"vertices", c.vertices},
+                      {"edges", c.edges},
+                      {"boundary_edges", c.boundary_edges},
+                      {"boundary_loops", c.boundary_loops},
+                      {"non_manifold_edges", c.non_manifold_edges},
+                      {"flipped_edges", c.flipped_edges},
+                      {"area", c.area},
+                      {"volume", optional_json(c.volume)},
+                      {"euler_characteristic", c.euler_characteristic()},
+                      {"closed", c.closed()},
+                      {"winding_consistent", c.winding_consistent()}});
+    out["component_list"] = list;
+  }
+  return out;
 }
 
 }  // namespace
@@ -97,20 +158,24 @@ int main(int argc, char** argv) {
       "non-manifold parts, winding, degenerate faces and how far Newell and cross-product\n"
       "face normals disagree. Counted on the file's own vertices and faces (copies the loader\n"
       "makes for OpenMesh change nothing); closed means no boundary edge, whatever the\n"
-      "winding. Reads .obj .off .ply .stl .om .vtp .vtk.\n"
+      "winding. Measures: components, boundary loops, area, signed volume (closed and\n"
+      "consistently wound only), Euler characteristic, genus (closed manifolds only);\n"
+      "docs/inspection.md defines them. Reads .obj .off .ply .stl .om .vtp .vtk.\n"
       "Exit codes: 0 ok, 2 usage, 3 bad input.",
       "meshlit-info"};
   std::string path;
-  bool json = false;
+  bool json = false, components = false;
   app.add_option("MESH", path, "mesh file")->required();
   app.add_flag("--json", json, "print one JSON object instead of text");
+  app.add_flag("--components", components,
+               "one row per component (in --json: \"component_list\")");
   return tool_main(app, argc, argv, [&] {
     const LoadedMesh m = read_mesh_file(path);
     const MeshInfo info = mesh_info(m);
     if (json)
-      std::printf("%s\n", to_json(m, info).dump().c_str());
+      std::printf("%s\n", to_json(m, info, components).dump().c_str());
     else
-      print_text(m, info);
+      print_text(m, info, components);
     return kExitOk;
   });
 }

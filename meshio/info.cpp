@@ -34,11 +34,22 @@ MeshInfo mesh_info(const LoadedMesh& lm) {
   std::vector<Side> sides(nc);
   std::vector<char> used(lm.file_vertex_count, 0);
   std::vector<Vec3d> poly;
+  std::vector<std::uint32_t> corner_face(nc);
+  std::vector<double> face_area(t.face_count());
   for (std::size_t f = 0; f < t.face_count(); ++f) {
     const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
     ++info.polygon_sizes[e - b];
     poly.clear();
+    // Area: |N| / 2 with Newell's N, summed as the fan triangles from the first vertex in
+    // coordinates relative to it (exact in real arithmetic, for any polygon).
+    const Vec3d& p0 = t.points[t.corner_vertex[b]];
+    Vec3d twice_area(0, 0, 0);
+    for (std::uint32_t c = b + 1; c + 1 < e; ++c)
+      twice_area += OpenMesh::cross(t.points[t.corner_vertex[c]] - p0,
+                                    t.points[t.corner_vertex[c + 1]] - p0);
+    face_area[f] = twice_area.norm() / 2;
     for (std::uint32_t c = b; c < e; ++c) {
+      corner_face[c] = std::uint32_t(f);
       const std::uint32_t n = c + 1 == e ? b : c + 1;
       const std::uint32_t u = lm.file_vertex[t.corner_vertex[c]];
       const std::uint32_t w = lm.file_vertex[t.corner_vertex[n]];
@@ -77,6 +88,18 @@ MeshInfo mesh_info(const LoadedMesh& lm) {
     b = find(b);
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   };
+  // Components: faces joined through every shared edge (any winding, any number of faces).
+  const std::size_t nf = t.face_count();
+  std::vector<std::uint32_t> face_parent(nf);
+  for (std::uint32_t f = 0; f < nf; ++f) face_parent[f] = f;
+  auto find_face = [&](std::uint32_t x) {
+    while (face_parent[x] != x) x = face_parent[x] = face_parent[face_parent[x]];
+    return x;
+  };
+  struct Edge {
+    std::uint32_t first_side, faces, forward;
+  };
+  std::vector<Edge> edges;
   for (std::size_t i = 0; i < nc;) {
     std::size_t j = i + 1;
     std::uint32_t forward = sides[i].forward;
@@ -84,7 +107,11 @@ MeshInfo mesh_info(const LoadedMesh& lm) {
       forward += sides[j].forward;
       join(sides[i].low, sides[j].low);
       join(sides[i].high, sides[j].high);
+      const std::uint32_t a = find_face(corner_face[sides[i].low]);
+      const std::uint32_t b = find_face(corner_face[sides[j].low]);
+      if (a != b) face_parent[std::max(a, b)] = std::min(a, b);
     }
+    edges.push_back({std::uint32_t(i), std::uint32_t(j - i), forward});
     const std::size_t n = j - i, backward = n - forward;
     ++info.edges;
     if (n == 1) ++info.boundary_edges;
@@ -105,6 +132,123 @@ MeshInfo mesh_info(const LoadedMesh& lm) {
       non_manifold[v] = 1;
   }
   for (char c : non_manifold) info.non_manifold_vertices += c;
+  info.used_vertices = info.vertices - info.isolated_vertices;
+
+  // Components, numbered in the order of their first faces.
+  std::vector<std::uint32_t> face_component(nf);
+  std::vector<std::uint32_t> component_of_root(nf, kNoCorner);
+  std::vector<long double> area(0);
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    const std::uint32_t r = find_face(f);
+    if (component_of_root[r] == kNoCorner) {
+      component_of_root[r] = std::uint32_t(info.components.size());
+      info.components.emplace_back().first_face = lm.file_face[f];
+      area.push_back(0);
+    }
+    ComponentInfo& k = info.components[face_component[f] = component_of_root[r]];
+    ++k.faces;
+    area[face_component[f]] += face_area[f];
+  }
+  const std::size_t nk = info.components.size();
+  std::vector<char> balanced(nk, 1);  // every edge as often forward as backward
+  for (const Edge& e : edges) {
+    ComponentInfo& k = info.components[face_component[corner_face[sides[e.first_side].low]]];
+    ++k.edges;
+    if (e.faces == 1) ++k.boundary_edges;
+    if (e.faces > 2) ++k.non_manifold_edges;
+    if (e.faces == 2 && e.forward != 1) ++k.flipped_edges;
+    if (2 * e.forward != e.faces)
+      balanced[face_component[corner_face[sides[e.first_side].low]]] = 0;
+  }
+  // The file vertices each component uses (a bowtie vertex counts in both of its components).
+  std::vector<std::uint64_t> uses(nc);
+  for (std::uint32_t c = 0; c < nc; ++c)
+    uses[c] = (std::uint64_t(face_component[corner_face[c]]) << 32) |
+              lm.file_vertex[t.corner_vertex[c]];
+  std::sort(uses.begin(), uses.end());
+  uses.erase(std::unique(uses.begin(), uses.end()), uses.end());
+  std::vector<OpenMesh::VectorT<long double, 3>> centroid(nk, {0, 0, 0});
+  for (std::uint64_t u : uses) {
+    const std::uint32_t k = std::uint32_t(u >> 32);
+    ++info.components[k].vertices;
+    const Vec3d& p = t.points[std::uint32_t(u)];
+    centroid[k] += OpenMesh::VectorT<long double, 3>(p[0], p[1], p[2]);
+  }
+
+  // Boundary loops: two boundary edges meeting at a vertex are in one loop when their
+  // corners there are in the same fan (a manifold fan that is open has exactly two boundary
+  // edges, its two ends), so a loop passing twice through a vertex (two fans, a bowtie) is
+  // two loops. Where a fan has more than two (only through non-manifold edges) all of them
+  // are joined into one.
+  std::vector<std::uint32_t> loop_parent;
+  std::vector<std::uint32_t> loop_component;
+  std::vector<std::uint32_t> fan_loop(nc, kNoCorner);  // by the fan's root corner
+  auto find_loop = [&](std::uint32_t x) {
+    while (loop_parent[x] != x) x = loop_parent[x] = loop_parent[loop_parent[x]];
+    return x;
+  };
+  for (const Edge& e : edges) {
+    if (e.faces != 1) continue;
+    const Side& s = sides[e.first_side];
+    const std::uint32_t id = std::uint32_t(loop_parent.size());
+    loop_parent.push_back(id);
+    loop_component.push_back(face_component[corner_face[s.low]]);
+    for (std::uint32_t corner : {s.low, s.high}) {
+      std::uint32_t& owner = fan_loop[find(corner)];
+      if (owner == kNoCorner) {
+        owner = id;
+        continue;
+      }
+      const std::uint32_t a = find_loop(owner), b = find_loop(id);
+      if (a != b) loop_parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  for (std::uint32_t l = 0; l < loop_parent.size(); ++l)
+    if (find_loop(l) == l) {
+      ++info.components[loop_component[l]].boundary_loops;
+      ++info.boundary_loops;
+    }
+
+  // Volume by the divergence theorem: the sum of the fan triangles' (a . (b x c)) / 6, in
+  // coordinates relative to the component's centroid (the result does not depend on the
+  // point for a closed, consistently wound component; the centroid keeps it accurate far from
+  // the origin).
+  std::vector<long double> volume(nk, 0);
+  std::vector<Vec3d> origin(nk);
+  for (std::size_t k = 0; k < nk; ++k) {
+    const auto c = centroid[k] / (long double)info.components[k].vertices;
+    origin[k] = Vec3d(double(c[0]), double(c[1]), double(c[2]));
+  }
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    const std::uint32_t k = face_component[f];
+    if (!balanced[k]) continue;
+    const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
+    const Vec3d a = t.points[t.corner_vertex[b]] - origin[k];
+    for (std::uint32_t c = b + 1; c + 1 < e; ++c)
+      volume[k] += OpenMesh::dot(a, OpenMesh::cross(t.points[t.corner_vertex[c]] - origin[k],
+                                                    t.points[t.corner_vertex[c + 1]] - origin[k])) /
+                   6.0L;
+  }
+  long double total_area = 0, total_volume = 0;
+  bool every_volume = nk > 0;
+  long long genus = 0;
+  for (std::size_t k = 0; k < nk; ++k) {
+    ComponentInfo& c = info.components[k];
+    c.area = double(area[k]);
+    total_area += area[k];
+    if (balanced[k]) {
+      c.volume = double(volume[k]);
+      total_volume += volume[k];
+    } else {
+      every_volume = false;
+    }
+    genus += (2 - c.euler_characteristic()) / 2;
+  }
+  info.area = double(total_area);
+  if (every_volume) info.volume = double(total_volume);
+  if (info.closed() && info.non_manifold_edges == 0 && info.non_manifold_vertices == 0 &&
+      info.winding_consistent())
+    info.genus = genus;
   return info;
 }
 

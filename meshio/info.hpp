@@ -6,10 +6,36 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <vector>
 
 #include "meshio/mesh.hpp"
 
 namespace meshlit {
+
+// One connected component: faces joined through shared file edges (any winding, any number
+// of faces on the edge). Measures as in MeshInfo (docs/inspection.md).
+struct ComponentInfo {
+  std::size_t first_face = 0;       // the file's index of its first face (components are in
+                                    // the order of their first faces)
+  std::size_t faces = 0;
+  std::size_t vertices = 0;         // file vertices its faces use
+  std::size_t edges = 0;
+  std::size_t boundary_edges = 0;
+  std::size_t boundary_loops = 0;
+  std::size_t non_manifold_edges = 0;
+  std::size_t flipped_edges = 0;
+  double area = 0;
+  // Signed, positive when the faces wind counter-clockwise seen from outside; only when
+  // every edge is traversed as often in one direction as in the other (closed and
+  // consistently wound), else empty.
+  std::optional<double> volume;
+  bool closed() const { return boundary_edges == 0; }
+  bool winding_consistent() const { return flipped_edges == 0; }
+  long long euler_characteristic() const {
+    return (long long)vertices - (long long)edges + (long long)faces;
+  }
+};
 
 struct MeshInfo {
   std::size_t vertices = 0;                          // in the file
@@ -32,6 +58,18 @@ struct MeshInfo {
   double max_newell_cross_degrees = 0;
   long long max_newell_cross_face = -1;  // the file's face index; -1 when all agree exactly
   std::size_t faces_over_1_degree = 0;
+  // Measures (docs/inspection.md gives the exact definitions and degenerate cases).
+  std::size_t used_vertices = 0;  // file vertices some face uses (vertices - isolated)
+  std::vector<ComponentInfo> components;
+  std::size_t boundary_loops = 0;  // boundary edges chained through the vertices' fans
+  double area = 0;                 // sum of |Newell N| / 2 over the faces
+  std::optional<double> volume;    // sum over components; empty unless each one has a volume
+  long long euler_characteristic() const {
+    return (long long)used_vertices - (long long)edges + (long long)faces;
+  }
+  // Only for a closed, manifold (no non-manifold edge or vertex), consistently wound mesh:
+  // the sum over components of (2 - chi_c) / 2.
+  std::optional<long long> genus;
   bool winding_consistent() const { return flipped_edges == 0; }
   // Closed: no boundary edge, every edge of the file has two faces or more. This is topology
   // only: a closed surface wound inconsistently (flipped edges) is still closed, it just has

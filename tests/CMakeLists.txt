@@ -7,6 +7,8 @@ target_compile_definitions(meshio_tests PRIVATE
   MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHLIT_SAMPLE_DATA="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(meshio_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# Inspection measures and --orient (docs/inspection.md).
+target_sources(meshio_tests PRIVATE inspect_test.cpp)
 
 add_executable(lighting_tests scene_test.cpp model_test.cpp camera_unit_test.cpp)
 target_link_libraries(lighting_tests PRIVATE meshlit::lighting GTest::gtest_main meshlit_warnings)
@@ -242,3 +244,10 @@ set_tests_properties(info_controlBytesEscaped PROPERTIES LABELS cli)
 # itself skipped (exit 77), label "root".
 add_test(NAME out_fullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${expect} ${gen})
 set_tests_properties(out_fullDisk PROPERTIES LABELS "cli;root" SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Inspection measures (issue 11, docs/inspection.md), on the file as a user gives it.
+set(info $<TARGET_FILE:meshlit-info>)
+add_test(NAME info_genus2Measures COMMAND sh -c "${info} --json ${td}/ok_genus2.obj | grep '\"area\":50.0,' | grep '\"volume\":13.0,' | grep '\"euler_characteristic\":-2,' | grep '\"components\":1,' | grep '\"boundary_loops\":0,' | grep -q '\"genus\":2,' && ${info} ${td}/ok_genus2.obj | grep -q '^genus  *2$'")
+add_test(NAME info_teapotComponents COMMAND sh -c "${info} --json --components ${PROJECT_SOURCE_DIR}/data/meshes/teapot.obj | grep '\"components\":4,' | grep '\"boundary_loops\":6,' | grep '\"volume\":null' | grep '\"genus\":null' | grep -q '\"component_list\":\\[{\"area\":38.18' && ${info} --components ${PROJECT_SOURCE_DIR}/data/meshes/teapot.obj | grep -q '^  3  720  288  1  6.607'")
+add_test(NAME info_heightfieldOpen COMMAND sh -c "${info} --json ${PROJECT_SOURCE_DIR}/data/meshes/heightfield.obj | grep '\"components\":1,' | grep '\"boundary_loops\":1,' | grep '\"euler_characteristic\":1,' | grep -q '\"volume\":null'")
+set_tests_properties(info_genus2Measures info_teapotComponents info_heightfieldOpen PROPERTIES LABELS cli)
