@@ -251,3 +251,13 @@ add_test(NAME info_genus2Measures COMMAND sh -c "${info} --json ${td}/ok_genus2.
 add_test(NAME info_teapotComponents COMMAND sh -c "${info} --json --components ${PROJECT_SOURCE_DIR}/data/meshes/teapot.obj | grep '\"components\":4,' | grep '\"boundary_loops\":6,' | grep '\"volume\":null' | grep '\"genus\":null' | grep -q '\"component_list\":\\[{\"area\":38.18' && ${info} --components ${PROJECT_SOURCE_DIR}/data/meshes/teapot.obj | grep -q '^  3  720  288  1  6.607'")
 add_test(NAME info_heightfieldOpen COMMAND sh -c "${info} --json ${PROJECT_SOURCE_DIR}/data/meshes/heightfield.obj | grep '\"components\":1,' | grep '\"boundary_loops\":1,' | grep '\"euler_characteristic\":1,' | grep -q '\"volume\":null'")
 set_tests_properties(info_genus2Measures info_teapotComponents info_heightfieldOpen PROPERTIES LABELS cli)
+
+# Hostile .om files (issue 10): meshlit reads .om itself (meshio/om_format.cpp). OpenMesh 9.0
+# ran out of memory (bad_alloc, exit 1) on a header count beyond the file, wrote after free on a
+# next halfedge out of range, and looped on a face cycle that never closes.
+add_test(NAME info_omAsOpenMeshWritesIt COMMAND ${expect} 0 "" $<TARGET_FILE:meshlit-info> ${td}/ok_cube.om)
+add_test(NAME info_omVertexCountBeyondTheFile COMMAND ${expect} 3 "bad_om_huge_vertex_count.om:header: declares 2147483647 vertices" $<TARGET_FILE:meshlit-info> ${td}/bad_om_huge_vertex_count.om)
+add_test(NAME info_omNextHalfedgeOutOfRange COMMAND ${expect} 3 "bad_om_next_range.om:halfedge 5: its next halfedge 99" $<TARGET_FILE:meshlit-info> ${td}/bad_om_next_range.om)
+add_test(NAME info_omFaceCycleNeverCloses COMMAND ${expect} 3 "bad_om_open_cycle.om:face 0: its halfedge cycle does not close" $<TARGET_FILE:meshlit-info> ${td}/bad_om_open_cycle.om)
+set_tests_properties(info_omAsOpenMeshWritesIt info_omVertexCountBeyondTheFile info_omNextHalfedgeOutOfRange
+  info_omFaceCycleNeverCloses PROPERTIES LABELS cli TIMEOUT 20)

@@ -257,6 +257,9 @@ const OrdinaryCase kOrdinary[] = {
     {"ok_cube_binary_be_float.ply", "ply-binary-be", 8, 6},
     {"ok_cube_ascii.stl", "stl", 8, 12},
     {"ok_cube_binary.stl", "stl", 8, 12},
+    {"ok_cube.om", "om", 8, 6},             // as OpenMesh 9.0 writes it (format 2.2)
+    {"ok_cube_attributes.om", "om", 8, 6},  // with chunks meshlit skips
+    {"ok_cube_v1.om", "om", 8, 6},          // faces as index lists (format 1.2)
 };
 
 class OpenMeshAgrees : public ::testing::TestWithParam<OrdinaryCase> {};
@@ -647,8 +650,27 @@ const BadCase kBad[] = {
     {"StlFacetWithFourVertices", "bad_four_vertices.stl", "line 7", "more than 3 vertices"},
     {"VtpThatIsNotXml", "bad_not_xml.vtp", "", "VTK could not read"},
     {"VtkThatIsNotPolyData", "bad_not_polydata.vtk", "header", "POLYDATA"},
-    {"OmWithoutTheOmMagic", "bad_magic.om", "", "OpenMesh could not read"},
-    {"OmOfAnUnsupportedVersion", "bad_version.om", "", "OpenMesh could not read"},
+    {"OmWithoutTheOmMagic", "bad_magic.om", "header", "does not start with 'OM'"},
+    {"OmOfAnUnsupportedVersion", "bad_version.om", "header", "version 7.31 is newer than 2.2"},
+    // .om files are read by meshlit (om_format.cpp): OpenMesh 9.0 crashed, aborted, ran out of
+    // memory or used freed memory on files like these.
+    {"OmTruncatedInsideThePositions", "bad_om_truncated_positions.om", "byte 18",
+     "needs 192 bytes but only 124 are left"},
+    {"OmVertexCountBeyondTheFileSize", "bad_om_huge_vertex_count.om", "header",
+     "declares 2147483647 vertices"},
+    {"OmChunkRunningPastTheEnd", "bad_om_chunk_past_end.om", "byte 316",
+     "needs 1073741824 bytes but only 2 are left"},
+    {"OmChunkOfAnUnknownEntity", "bad_om_unknown_entity.om", "byte 302", "entity 3"},
+    {"OmFaceHalfedgeOutOfRange", "bad_om_face_halfedge_range.om", "face 2",
+     "its halfedge 100 is not one of the file's 24 halfedges"},
+    {"OmNextHalfedgeOutOfRange", "bad_om_next_range.om", "halfedge 5", "next halfedge 99"},
+    {"OmHalfedgeToVertexOutOfRange", "bad_om_to_vertex_range.om", "halfedge 4", "vertex 50"},
+    {"OmFaceCycleThatNeverCloses", "bad_om_open_cycle.om", "face 0", "does not close"},
+    {"OmFaceCycleThroughAnotherFace", "bad_om_cycle_other_face.om", "face 0", "borders face 1"},
+    {"OmFacesWithoutFaceTopology", "bad_om_no_faces_chunk.om", "", "no face topology"},
+    {"OmTwoDimensionalPositions", "bad_om_positions_2d.om", "byte 16", "positions of 2"},
+    {"OmNanCoordinate", "bad_om_nan.om", "vertex 3", "not a finite number"},
+    {"OmVersion1FaceIndexOutOfRange", "bad_om_v1_index_range.om", "face 4", "vertex 8"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

@@ -13,6 +13,12 @@ the output is the same on every machine (explicit byte orders, no timestamps).
   bad_face_index_binary.ply binary PLY whose face 1 names vertex 7 of 3
   bad_count.stl           binary STL declaring 13 triangles but holding 12
   bad_version.om          an OM header ('OM', 'P') with a version no OpenMesh supports
+  ok_cube.om              the cube as OpenMesh 9.0 writes it (version 2.2: double positions,
+                          halfedge, vertex and face topology in 8-bit integers)
+  ok_cube_attributes.om   the same with what meshlit skips: named custom properties (vertex,
+                          mesh), vertex normals, face colours, vertex status
+  ok_cube_v1.om           the cube in the 1.x layout: faces as vertex index lists
+  bad_om_*.om             the cube with one thing broken each (write_om_files says which)
   ok_face_before_vertex_normals_binary.ply  the cube, binary little-endian, its face element
                           before its vertex element, x y z nx ny nz per vertex
 """
@@ -89,6 +95,148 @@ def check_ascii_stl_is_not_binary(name):
         assert 84 + 50 * count != len(data), name + " would be read as binary STL"
 
 
+
+# ---------------------------------------------------------------- OpenMesh's .om format
+# As OpenMesh 9.0 writes it (see meshio/om_format.cpp): a 16-byte header, then chunks, each a
+# uint16 header (bit 1 named, bits 2-4 entity, 5-8 type, 9 signed, 10 float, 11-13 dim - 1,
+# 14-15 size), then one record per element; entity 7 ends the file.
+OM_VERTEX, OM_MESH, OM_FACE, OM_HALFEDGE, OM_END = 0, 1, 2, 6, 7
+OM_POS, OM_NORMAL, OM_STATUS, OM_COLOR, OM_CUSTOM, OM_TOPOLOGY = 0, 1, 3, 4, 6, 7
+
+
+def om_chunk(entity, kind, signed=1, is_float=1, dim=3, bits=0, name=None):
+    raw = (entity << 2) | (kind << 5) | (signed << 9) | (is_float << 10) | ((dim - 1) << 11) | (bits << 14)
+    out = struct.pack("<H", raw | (2 if name is not None else 0))
+    if name is not None:
+        out += struct.pack("<B", len(name)) + name.encode("ascii")
+    return out
+
+
+def om_halfedges(faces):
+    """OpenMesh's halfedge arrays for `faces`: halfedge 2e and 2e+1 are edge e's two sides.
+    Returns (to_vertex, next, face, face_halfedge) per halfedge and per face; a face's halfedge
+    ends at its first vertex, so that its vertices are listed from the first on."""
+    edge_of, to, nxt, fc = {}, [], [], []
+    def halfedge(a, b):
+        if (a, b) not in edge_of:
+            e = len(to) // 2
+            edge_of[(a, b)], edge_of[(b, a)] = 2 * e, 2 * e + 1
+            to.extend([b, a])
+            nxt.extend([-1, -1])
+            fc.extend([-1, -1])
+        return edge_of[(a, b)]
+    face_halfedge = []
+    for f, face in enumerate(faces):
+        hs = [halfedge(face[i], face[(i + 1) % len(face)]) for i in range(len(face))]
+        for i, h in enumerate(hs):
+            nxt[h], fc[h] = hs[(i + 1) % len(hs)], f
+        face_halfedge.append(hs[-1])
+    # Boundary halfedges (none on the cube) would need their own next; leave them -1.
+    return to, nxt, fc, face_halfedge
+
+
+def om_cube(version=0x42, attributes=False, edit=None):
+    """The cube as an OM file; `edit(parts)` may change the dict of its pieces first."""
+    to, nxt, fc, fh = om_halfedges(CUBE_QUADS)
+    vertex_halfedge = [next(h ^ 1 for h in range(len(to)) if to[h] == v) for v in range(8)]
+    p = {
+        "header": b"OMP" + bytes([version]) + struct.pack("<3I", 8, len(CUBE_QUADS), len(to) // 2),
+        "positions": om_chunk(OM_VERTEX, OM_POS, bits=1) +
+                     b"".join(struct.pack("<3d", *q) for q in CUBE_POINTS),
+        "halfedges": om_chunk(OM_HALFEDGE, OM_TOPOLOGY) +
+                     b"".join(struct.pack("<3b", nxt[h], to[h], fc[h]) for h in range(len(to))),
+        "vertices": om_chunk(OM_VERTEX, OM_TOPOLOGY, dim=1) + struct.pack("<8b", *vertex_halfedge),
+        "faces": om_chunk(OM_FACE, OM_TOPOLOGY, dim=1) + struct.pack("<6b", *fh),
+        "extra": b"",
+        "end": om_chunk(OM_END, 0, signed=0, is_float=0, dim=1),
+    }
+    if attributes:
+        p["extra"] = (
+            om_chunk(OM_VERTEX, OM_NORMAL, bits=0) + struct.pack("<24f", *([0.0, 0.0, 1.0] * 8)) +
+            om_chunk(OM_FACE, OM_COLOR, signed=0, is_float=0) + bytes(range(18)) +
+            om_chunk(OM_VERTEX, OM_STATUS, signed=0, is_float=0, dim=1) + bytes(32) +
+            om_chunk(OM_VERTEX, OM_CUSTOM, name="vfloat") + b"\x05float" +
+            struct.pack("<I", 32) + struct.pack("<8f", *range(8)) +
+            om_chunk(OM_MESH, OM_CUSTOM, name="mint") + b"\x07int32_t" + struct.pack("<Ii", 4, 7))
+    if edit:
+        edit(p)
+    return b"".join(p[k] for k in ("header", "positions", "halfedges", "vertices", "faces",
+                                    "extra", "end"))
+
+
+def om_cube_v1():
+    """Version 1.2: no halfedges; faces as a uint16 count and 32-bit vertex indices."""
+    faces = b"".join(struct.pack("<H4I", 4, *q) for q in CUBE_QUADS)
+    return (b"OMP" + bytes([0x22]) + struct.pack("<3I", 8, 6, 12) +
+            om_chunk(OM_VERTEX, OM_POS, bits=1) + b"".join(struct.pack("<3d", *q) for q in CUBE_POINTS) +
+            om_chunk(OM_FACE, OM_TOPOLOGY, signed=0, is_float=0, dim=1, bits=2) + faces +
+            om_chunk(OM_END, 0, signed=0, is_float=0, dim=1))
+
+
+def write_om_files():
+    write("ok_cube.om", om_cube())
+    write("ok_cube_attributes.om", om_cube(attributes=True))
+    write("ok_cube_v1.om", om_cube_v1())
+    good = om_cube()
+
+    def header_counts(nv, nf, ne):
+        return lambda p: p.update(header=p["header"][:4] + struct.pack("<3I", nv, nf, ne))
+
+    def halfedge_field(h, field, value):  # field 0 next, 1 to-vertex, 2 face
+        def edit(p):
+            b = bytearray(p["halfedges"])
+            b[2 + 3 * h + field] = value & 0xFF
+            p["halfedges"] = bytes(b)
+        return edit
+
+    def face_halfedge(f, value):
+        def edit(p):
+            b = bytearray(p["faces"])
+            b[2 + f] = value & 0xFF
+            p["faces"] = bytes(b)
+        return edit
+
+    to, nxt, fc, fh = om_halfedges(CUBE_QUADS)
+    # The file ends inside the positions (vertex 5 of 8).
+    write("bad_om_truncated_positions.om", good[:16 + 2 + 5 * 24 + 4])
+    # 2^31 - 1 vertices declared in a 304-byte file: refused before anything is allocated.
+    write("bad_om_huge_vertex_count.om", om_cube(edit=header_counts(0x7FFFFFFF, 6, 12)))
+    # A custom chunk whose byte count runs past the end of the file.
+    write("bad_om_chunk_past_end.om", om_cube(edit=lambda p: p.update(
+        extra=om_chunk(OM_VERTEX, OM_CUSTOM, name="v") + b"\x05float" + struct.pack("<I", 1 << 30))))
+    # A chunk for entity 3, which the format does not have.
+    write("bad_om_unknown_entity.om", om_cube(edit=lambda p: p.update(
+        extra=om_chunk(3, OM_STATUS, dim=1) + bytes(8))))
+    # Face 2's halfedge is 100 of 24.
+    write("bad_om_face_halfedge_range.om", om_cube(edit=face_halfedge(2, 100)))
+    # Halfedge 5's next is 99 of 24 (OpenMesh wrote after free on such files).
+    write("bad_om_next_range.om", om_cube(edit=halfedge_field(5, 0, 99)))
+    # Halfedge 4 points to vertex 50 of 8.
+    write("bad_om_to_vertex_range.om", om_cube(edit=halfedge_field(4, 1, 50)))
+    # Face 0's cycle h0 -> h1 -> h2 -> h1: it never comes back to h0.
+    f0 = [fh[0]]
+    while nxt[f0[-1]] != fh[0]:
+        f0.append(nxt[f0[-1]])
+    write("bad_om_open_cycle.om", om_cube(edit=halfedge_field(f0[2], 0, f0[1])))
+    # Face 0's cycle steps onto a halfedge of face 1.
+    h_of_face1 = fh[1]
+    write("bad_om_cycle_other_face.om", om_cube(edit=halfedge_field(f0[1], 0, h_of_face1)))
+    # Faces declared, no face topology chunk.
+    write("bad_om_no_faces_chunk.om", om_cube(edit=lambda p: p.update(faces=b"")))
+    # Positions of 2 dimensions.
+    write("bad_om_positions_2d.om", om_cube(edit=lambda p: p.update(
+        positions=om_chunk(OM_VERTEX, OM_POS, dim=2, bits=1) + p["positions"][2:])))
+    # A NaN coordinate (vertex 3's y).
+    write("bad_om_nan.om", om_cube(edit=lambda p: p.update(
+        positions=p["positions"][:2 + 3 * 24 + 8] + struct.pack("<d", float("nan")) +
+        p["positions"][2 + 3 * 24 + 16:])))
+    # 1.x faces: face 4 names vertex 8 of 8.
+    v1 = bytearray(om_cube_v1())
+    face4_index0 = 16 + 2 + 8 * 24 + 2 + 4 * 18 + 2
+    v1[face4_index0:face4_index0 + 4] = struct.pack("<I", 8)
+    write("bad_om_v1_index_range.om", bytes(v1))
+
+
 def main():
     # Ordinary files, also read by OpenMesh in the comparison test.
     write("ok_cube_binary_le.ply",
@@ -148,6 +296,7 @@ def main():
     # n_edges (uint32 each). Version 0xff (7.31) is newer than any OpenMesh writes, so the
     # reader stops at the header without reading any chunk.
     write("bad_version.om", b"OMP\xff" + struct.pack("<3I", 3, 1, 3))
+    write_om_files()
 
     for name in sorted(os.listdir(HERE)):
         if name.endswith(".stl") and open(os.path.join(HERE, name), "rb").read(5) == b"solid":
