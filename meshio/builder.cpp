@@ -60,6 +60,38 @@ void MeshBuilder::note(const std::string& message) {
     ++r.messages_suppressed;
 }
 
+void MeshBuilder::new_pass() {
+  if (seen_.size() < out_.file_vertex_count) seen_.resize(out_.file_vertex_count, 0);
+  if (++pass_ == 0) {  // wrapped: no stamp may look like this pass's
+    std::fill(seen_.begin(), seen_.end(), 0);
+    pass_ = 1;
+  }
+}
+
+long long MeshBuilder::first_repeated_vertex() {
+  // Linear in the face's size (a polygon of a million vertices is one pass, not 10^12
+  // comparisons): seen_[v] == pass_ marks v as met in this pass.
+  new_pass();
+  bool repeated = false;
+  for (const std::uint32_t v : idx_) {
+    if (seen_[v] == pass_) {
+      repeated = true;
+      break;
+    }
+    seen_[v] = pass_;
+  }
+  if (!repeated) return -1;
+  // Which one to name: the earliest in the face's order that appears again later on, found
+  // from the end (the vertex a pairwise search names first).
+  new_pass();
+  long long first = -1;
+  for (std::size_t i = idx_.size(); i-- > 0;) {
+    if (seen_[idx_[i]] == pass_) first = idx_[i];
+    seen_[idx_[i]] = pass_;
+  }
+  return first;
+}
+
 void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Place& place,
                            const Vec3d* normals) {
   LoadReport& r = out_.report;
@@ -89,15 +121,10 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
     note(where() + " dropped: fewer than 3 distinct vertices");
     return;
   }
-  for (std::size_t i = 0; i < idx_.size(); ++i) {
-    for (std::size_t j = i + 1; j < idx_.size(); ++j) {
-      if (idx_[i] == idx_[j]) {
-        ++r.faces_dropped;
-        note(where() + " dropped: vertex " + std::to_string(idx_[i] + index_base_) +
-             " appears twice");
-        return;
-      }
-    }
+  if (const long long twice = first_repeated_vertex(); twice >= 0) {
+    ++r.faces_dropped;
+    note(where() + " dropped: vertex " + std::to_string(twice + index_base_) + " appears twice");
+    return;
   }
   if (repeats_removed) {
     ++r.faces_with_repeats_fixed;

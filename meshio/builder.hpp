@@ -57,6 +57,11 @@ class MeshBuilder {
   std::vector<Vec3d> nrm_;
   std::vector<Mesh::VertexHandle> handles_;
   std::unordered_map<std::uint32_t, std::vector<Mesh::VertexHandle>> copies_;  // by file index
+  // The file vertex idx_ names twice that comes first in idx_'s order, or -1; linear.
+  long long first_repeated_vertex();
+  void new_pass();
+  std::vector<std::uint32_t> seen_;  // per file vertex: the pass that last met it
+  std::uint32_t pass_ = 0;
 };
 
 }  // namespace meshlit::detail

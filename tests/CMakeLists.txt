@@ -6,7 +6,9 @@ target_link_libraries(meshio_tests PRIVATE meshlit::meshio GTest::gtest_main mes
 target_compile_definitions(meshio_tests PRIVATE
   MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHLIT_SAMPLE_DATA="${PROJECT_SOURCE_DIR}/data")
-gtest_discover_tests(meshio_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(meshio_tests TEST_FILTER "-LargeInput.*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# Large inputs that a linear reader loads in well under a second (a quadratic one took minutes).
+gtest_discover_tests(meshio_tests TEST_FILTER "LargeInput.*" PROPERTIES LABELS unit TIMEOUT 20 DISCOVERY_TIMEOUT 60)
 # Inspection measures and --orient (docs/inspection.md).
 target_sources(meshio_tests PRIVATE inspect_test.cpp)
 

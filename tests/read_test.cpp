@@ -906,6 +906,72 @@ TEST(Report, MessagesStopAtTheLimitAndCountTheRest) {
       << m.report.messages.front();
 }
 
+// ---------------------------------------------------------------- large polygons
+
+// An OBJ of one polygon: `n` vertices on the unit circle, the face naming them in order,
+// each index in `extra` added to the face after the vertex of the same index (1-based); with
+// an `extra`, the triangle 1 2 3 follows (the file keeps a face when the polygon is dropped).
+std::string circle_obj(std::size_t n, const std::vector<std::size_t>& extra = {}) {
+  std::string s;
+  s.reserve(n * 48);
+  char buf[96];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979323846 * double(i) / double(n);
+    std::snprintf(buf, sizeof buf, "v %.17g %.17g 0\n", std::cos(a), std::sin(a));
+    s += buf;
+  }
+  s += "f";
+  for (std::size_t i = 1; i <= n; ++i) {
+    s += " " + std::to_string(i);
+    for (std::size_t e : extra)
+      if (e == i) s += " " + std::to_string(n / 2);
+  }
+  return s + (extra.empty() ? "\n" : "\nf 1 2 3\n");
+}
+
+// The builder's duplicate-vertex check compared every pair of a face's corners: a polygon of
+// 200k vertices took 7 s to load, 1M took 3 minutes. Linear now, each loads in well under a
+// second. Nothing here is timed: LargeInput.* runs under a ctest TIMEOUT of 20 s, which the
+// 1M polygon exceeds by far if the check is ever quadratic again (200k alone would not).
+void expect_one_polygon_loads(std::size_t n) {
+  const LoadedMesh m = meshlit::read_mesh_bytes(circle_obj(n), "obj", "circle.obj");
+  ASSERT_EQ(m.mesh.n_faces(), 1u);
+  EXPECT_EQ(m.mesh.valence(Mesh::FaceHandle(0)), n);
+  EXPECT_EQ(m.file_vertex_count, n);
+  EXPECT_FALSE(m.report.changed()) << joined(m.report.messages);
+}
+
+TEST(LargeInput, polygonOf200kVerticesLoads) {
+  expect_one_polygon_loads(200'000);
+}
+
+TEST(LargeInput, polygonOfAMillionVerticesLoads) {
+  expect_one_polygon_loads(1'000'000);
+}
+
+// The same polygon naming a vertex twice far apart: dropped, and said, in one pass.
+TEST(LargeInput, polygonOf200kVerticesNamingOneTwiceIsDropped) {
+  const std::size_t n = 200'000;
+  const LoadedMesh m = meshlit::read_mesh_bytes(circle_obj(n, {n - 10}), "obj", "circle.obj");
+  ASSERT_EQ(m.mesh.n_faces(), 1u) << "only the triangle";
+  EXPECT_EQ(m.report.faces_dropped, 1u);
+  ASSERT_EQ(m.report.messages.size(), 1u);
+  EXPECT_NE(m.report.messages[0].find("face 0 dropped: vertex " + std::to_string(n / 2) +
+                                      " appears twice"),
+            std::string::npos)
+      << m.report.messages[0];
+}
+
+// Which vertex a face naming several twice is dropped for: the first, in the face's order,
+// that appears again later (1 here, though 2 is the first to be met a second time).
+TEST(FaceRules, aFaceNamingVerticesTwiceNamesTheFirstOneThatRecurs) {
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 0 0\nf 1 2 3 2 4 1 5\nf 1 2 3\n";
+  const LoadedMesh m = meshlit::read_mesh_bytes(obj, "obj", "twice.obj");
+  ASSERT_EQ(m.report.messages.size(), 1u);
+  EXPECT_NE(m.report.messages[0].find("vertex 1 appears twice"), std::string::npos)
+      << m.report.messages[0];
+}
+
 // ---------------------------------------------------------------- writing
 
 class WriteRoundTrip : public ::testing::Test {
