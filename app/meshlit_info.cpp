@@ -8,6 +8,7 @@
 
 #include "app/tool_main.hpp"
 #include "meshio/info.hpp"
+#include "meshio/orient.hpp"
 #include "meshio/read.hpp"
 
 using namespace meshlit;
@@ -86,6 +87,9 @@ void print_text(const LoadedMesh& m, const MeshInfo& i, bool components) {
         "loader        %zu faces dropped, %zu had a repeated vertex removed, %zu kept on "
         "%zu copied vertices\n",
         r.faces_dropped, r.faces_with_repeats_fixed, r.faces_split_off, r.vertices_duplicated);
+  if (r.faces_flipped || r.orient_stopping_edges)
+    std::printf("orient        %zu faces flipped in %zu components; %zu non-manifold edges stop it\n",
+                r.faces_flipped, r.components_flipped, r.orient_stopping_edges);
   }
   for (const std::string& s : r.messages) std::printf("  %s\n", s.c_str());
   if (r.messages_suppressed) std::printf("  ... and %zu more\n", r.messages_suppressed);
@@ -128,6 +132,9 @@ nlohmann::json to_json(const LoadedMesh& m, const MeshInfo& i, bool components) 
             {"faces_with_repeats_fixed", r.faces_with_repeats_fixed},
             {"faces_split_off", r.faces_split_off},
             {"vertices_duplicated", r.vertices_duplicated},
+            {"faces_flipped", r.faces_flipped},
+            {"components_flipped", r.components_flipped},
+            {"orient_stopping_edges", r.orient_stopping_edges},
             {"messages", r.messages}}}};
   if (components) {
     nlohmann::json list = nlohmann::json::array();
@@ -164,13 +171,16 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 2 usage, 3 bad input.",
       "meshlit-info"};
   std::string path;
-  bool json = false, components = false;
+  bool json = false, components = false, orient = false;
   app.add_option("MESH", path, "mesh file")->required();
   app.add_flag("--json", json, "print one JSON object instead of text");
   app.add_flag("--components", components,
                "one row per component (in --json: \"component_list\")");
+  app.add_flag("--orient", orient,
+               "wind every component coherently first (closed ones outward; docs/inspection.md)");
   return tool_main(app, argc, argv, [&] {
-    const LoadedMesh m = read_mesh_file(path);
+    LoadedMesh m = read_mesh_file(path);
+    if (orient) orient_mesh(m);
     const MeshInfo info = mesh_info(m);
     if (json)
       std::printf("%s\n", to_json(m, info, components).dump().c_str());

@@ -4,6 +4,7 @@
 
 #include "app/tool_main.hpp"
 #include "meshio/normals.hpp"
+#include "meshio/orient.hpp"
 #include "meshio/read.hpp"
 #include "meshio/write.hpp"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
       "meshlit-normals"};
   std::string in, out, face = "newell", vertex = "uniform";
   double crease = 180;
+  bool orient = false;
   app.add_option("IN", in, "input mesh (.obj .off .ply .stl .om .vtp .vtk)")->required();
   app.add_option("-o,--output", out, "output mesh (.obj .ply .off .stl .om)")->required();
   app.add_option("--face-normals", face, "newell | cross")
@@ -30,12 +32,16 @@ int main(int argc, char** argv) {
   app.add_option("--crease", crease, "crease angle in degrees, 0..180 (180: no creases)")
       ->check(finite_range(0, 180))
       ->capture_default_str();
+  app.add_flag("--orient", orient,
+               "wind every component coherently before the normals (closed ones outward; "
+               "docs/inspection.md)");
   return tool_main(app, argc, argv, [&] {
     NormalOptions o;
     parse(face, o.face);
     parse(vertex, o.weighting);
     o.crease_angle_degrees = crease;
-    const LoadedMesh m = read_mesh_file(in);
+    LoadedMesh m = read_mesh_file(in);
+    if (orient) orient_mesh(m);
     const FaceTable t = face_table(m, crease < 180);
     Normals<double> n;
     compute_normals(t, o, n);

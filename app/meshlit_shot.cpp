@@ -24,6 +24,7 @@
 #include "lighting/mtl.hpp"
 #include "lighting/scene_json.hpp"
 #include "lighting/vtk_scene.hpp"
+#include "meshio/orient.hpp"
 #include "meshio/read.hpp"
 
 using namespace meshlit;
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
   CameraFlags camera_flags;
   double crease = -1;
   int samples = 0, frames_turn = 0, frames_orbit = 0;
-  bool no_specialize = false, stats = false;
+  bool no_specialize = false, stats = false, orient = false;
   std::string lighting = "shader";
   app.add_option("MESH", mesh_path, "mesh file (wins over the scene's \"mesh\")");
   app.add_option("--scene", scene_path, "scene file (JSON)");
@@ -87,6 +88,9 @@ int main(int argc, char** argv) {
   app.add_option("--azimuth", camera_flags.azimuth, "degrees about the view-up, after the view");
   app.add_option("--elevation", camera_flags.elevation, "degrees about the camera's right axis, after that");
   app.add_option("--zoom", camera_flags.zoom, "> 0: the distance to the focal point is divided by it");
+  app.add_flag("--orient", orient,
+               "wind every component coherently before normals and rendering (closed ones "
+               "outward; docs/inspection.md)");
   app.add_flag("--no-specialize", no_specialize,
                "one shader holding every feature, for comparison");
   app.add_option("--dump-shaders", dump_dir,
@@ -148,7 +152,8 @@ int main(int argc, char** argv) {
     }
 
     auto t = Clock::now();
-    const LoadedMesh mesh = read_mesh_file(mesh_path);
+    LoadedMesh mesh = read_mesh_file(mesh_path);
+    if (orient) orient_mesh(mesh);
     const double read_ms = ms_since(t);
     // An OBJ's material library fills the material; the scene's fields override it.
     MaterialOverrides from_file;

@@ -8,6 +8,7 @@ add_library(meshlit_meshio
   info.cpp
   normal_error.cpp
   normals.cpp
+  orient.cpp
   om_format.cpp
   read.cpp
   read_obj.cpp

@@ -29,11 +29,18 @@ struct LoadReport {
                                              // kept with vertices of their own
   std::size_t vertices_duplicated = 0;       // vertices added for those faces
   std::size_t triangle_strips_split = 0;     // VTK strips turned into triangles
+  // Only with --orient (orient.hpp): faces whose winding was reversed, the components of the
+  // flood fill (faces joined across two-face edges) holding them, and the non-manifold edges
+  // (three faces or more) that stopped the fill.
+  std::size_t faces_flipped = 0;
+  std::size_t components_flipped = 0;
+  std::size_t orient_stopping_edges = 0;
   std::vector<std::string> messages;         // one line each, at most kMaxMessages
   static constexpr std::size_t kMaxMessages = 100;
   std::size_t messages_suppressed = 0;
   bool changed() const {
-    return faces_dropped || faces_with_repeats_fixed || faces_split_off || triangle_strips_split;
+    return faces_dropped || faces_with_repeats_fixed || faces_split_off || triangle_strips_split ||
+           faces_flipped;
   }
 };
 

@@ -263,3 +263,11 @@ add_test(NAME info_omNextHalfedgeOutOfRange COMMAND ${expect} 3 "bad_om_next_ran
 add_test(NAME info_omFaceCycleNeverCloses COMMAND ${expect} 3 "bad_om_open_cycle.om:face 0: its halfedge cycle does not close" $<TARGET_FILE:meshlit-info> ${td}/bad_om_open_cycle.om)
 set_tests_properties(info_omAsOpenMeshWritesIt info_omVertexCountBeyondTheFile info_omNextHalfedgeOutOfRange
   info_omFaceCycleNeverCloses PROPERTIES LABELS cli TIMEOUT 20)
+# --orient (docs/inspection.md): the box wound inconsistently reads back as the file's 8
+# vertices with no copy, closed, consistent, volume +8; meshlit-normals --orient writes a mesh
+# that reads back the same without --orient; meshlit-shot --orient renders it.
+add_test(NAME info_orientInconsistentCube COMMAND sh -c "${info} --orient --json ${td}/fix_cube_inconsistent_winding.obj | grep '\"vertices\":8,' | grep '\"vertices_duplicated\":0' | grep '\"faces_flipped\":2,' | grep '\"closed\":true,' | grep '\"winding_consistent\":true' | grep -q '\"volume\":8.0,'")
+add_test(NAME normals_orientWritesConsistentMesh COMMAND sh -c "$<TARGET_FILE:meshlit-normals> --orient ${td}/fix_cube_inconsistent_winding.obj -o ${out}/oriented.obj && ${info} --json ${out}/oriented.obj | grep '\"vertices\":8,' | grep '\"faces_split_off\":0,' | grep '\"closed\":true,' | grep '\"flipped_edges\":0,' | grep -q '\"volume\":8.0,'")
+add_test(NAME shot_orient COMMAND ${expect} 0 "" env -u DISPLAY ${shot} --orient ${td}/fix_cube_inconsistent_winding.obj --size 64x48 -o ${out}/oriented.png)
+set_tests_properties(info_orientInconsistentCube normals_orientWritesConsistentMesh PROPERTIES LABELS cli)
+set_tests_properties(shot_orient PROPERTIES LABELS "cli;osmesa")

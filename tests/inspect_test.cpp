@@ -14,6 +14,7 @@
 
 #include "meshio/generators.hpp"
 #include "meshio/info.hpp"
+#include "meshio/orient.hpp"
 #include "meshio/read.hpp"
 
 namespace {
@@ -343,6 +344,125 @@ TEST(Measures, noVolumeOrGenusWithoutAConsistentClosedManifold) {
   i = meshlit::mesh_info(meshlit::read_mesh_file(data("fix_nonmanifold_edge.obj")));
   EXPECT_FALSE(i.genus);
   EXPECT_EQ(i.components.size(), 1u);
+}
+
+// ---------------------------------------------------------------- --orient
+
+LoadedMesh oriented(const Points& p, const Faces& f) {
+  LoadedMesh m = meshlit::mesh_from_polygons(p, f, "test");
+  meshlit::orient_mesh(m);
+  return m;
+}
+
+// The box 1 x 2 x 4 with its +z and +x faces reversed: OpenMesh needed 5 copies for it.
+// Oriented, it is the file's 8 vertices again, no copy, closed, consistent, volume +8.
+TEST(Orient, inconsistentCubeNeedsNoCopies) {
+  LoadedMesh m = meshlit::read_mesh_file(data("fix_cube_inconsistent_winding.obj"));
+  ASSERT_GT(m.report.vertices_duplicated, 0u);
+  meshlit::orient_mesh(m);
+  EXPECT_EQ(m.mesh.n_vertices(), 8u);
+  EXPECT_EQ(m.file_vertex_count, 8u);
+  EXPECT_EQ(m.report.vertices_duplicated, 0u);
+  EXPECT_EQ(m.report.faces_split_off, 0u);
+  EXPECT_EQ(m.report.faces_flipped, 2u);
+  EXPECT_EQ(m.report.components_flipped, 1u);
+  for (const std::string& s : m.report.messages)
+    EXPECT_EQ(s.find("would make a complex"), std::string::npos) << s;
+  EXPECT_EQ(m.report.messages.back(),
+            "--orient: 2 faces flipped in 1 of 1 components (closed ones face outward, open ones "
+            "keep the winding of the larger area)");
+  const MeshInfo i = meshlit::mesh_info(m);
+  EXPECT_TRUE(i.closed());
+  EXPECT_TRUE(i.winding_consistent());
+  ASSERT_TRUE(i.volume);
+  EXPECT_DOUBLE_EQ(*i.volume, 1 * 2 * 4);
+  EXPECT_EQ(m.file_face, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}));
+  // the flipped faces keep their first vertex: line 14's f 5 7 8 6 is now 5 6 8 7
+  std::vector<int> f1;
+  for (auto v : m.mesh.fv_range(m.mesh.face_handle(1))) f1.push_back(v.idx());
+  EXPECT_EQ(f1, (std::vector<int>{4, 5, 7, 6}));
+}
+
+TEST(Orient, insideOutCubeIsFlippedEntirely) {
+  Points p;
+  Faces f;
+  add_cube(p, f, 1.25, 1e6, 0, 0);
+  for (auto& face : f) std::reverse(face.begin(), face.end());
+  const LoadedMesh m = oriented(p, f);
+  EXPECT_EQ(m.report.faces_flipped, 6u);
+  const MeshInfo i = meshlit::mesh_info(m);
+  ASSERT_TRUE(i.volume);
+  EXPECT_NEAR(*i.volume, 1.25 * 1.25 * 1.25, 1e-9);
+}
+
+TEST(Orient, outwardCubeIsLeftAlone) {
+  Points p;
+  Faces f;
+  add_cube(p, f, 1);
+  const LoadedMesh m = oriented(p, f);
+  EXPECT_EQ(m.report.faces_flipped, 0u);
+  EXPECT_FALSE(m.report.changed());
+}
+
+// An open grid keeps the winding of the larger area, whichever the first face has.
+TEST(Orient, openGridKeepsTheLargerArea) {
+  for (int flipped : {3, 10}) {
+    Points p;
+    Faces f;
+    add_grid(p, f, 4);
+    for (int k = 0; k < flipped; ++k) std::reverse(f[k].begin(), f[k].end());
+    const LoadedMesh m = oriented(p, f);
+    EXPECT_EQ(m.report.faces_flipped, std::size_t(flipped == 3 ? 3 : 6)) << flipped;
+    const MeshInfo i = meshlit::mesh_info(m);
+    EXPECT_TRUE(i.winding_consistent());
+    EXPECT_EQ(m.mesh.n_vertices(), 25u);
+    // the majority's normal: +z with 3 reversed, -z with 10
+    const auto h = m.mesh.halfedge_handle(m.mesh.face_handle(15));
+    const auto a = m.mesh.point(m.mesh.from_vertex_handle(h));
+    const auto b = m.mesh.point(m.mesh.to_vertex_handle(h));
+    const auto c = m.mesh.point(m.mesh.to_vertex_handle(m.mesh.next_halfedge_handle(h)));
+    const double nz = ((b - a) % (c - b))[2];
+    EXPECT_EQ(nz > 0, flipped == 3) << flipped;
+  }
+}
+
+// Three quads on one edge, the third wound against the first two: the edge stops the fill,
+// so the third is a component of its own and keeps its winding; the edge is reported.
+TEST(Orient, nonManifoldEdgeStopsTheFill) {
+  const Points p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, -1, 0}, {1, -1, 0},
+                    {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  //    a fin +y, a fin -y (consistent with it), a fin +z, and a quad beyond the +z fin
+  const Faces f = {{0, 1, 3, 2}, {1, 0, 4, 5}, {0, 1, 7, 6}, {6, 7, 9, 8}};
+  const LoadedMesh m = oriented(p, f);
+  EXPECT_EQ(m.report.orient_stopping_edges, 1u);
+  EXPECT_EQ(m.report.faces_flipped, 0u);
+  bool said = false;
+  for (const std::string& s : m.report.messages)
+    said |= s == "--orient: the non-manifold edge 0-1 (three faces or more) stops the flood fill";
+  EXPECT_TRUE(said);
+  EXPECT_NE(std::find(m.report.messages.begin(), m.report.messages.end(),
+                      "--orient: 0 faces flipped in 0 of 3 components (closed ones face outward, "
+                      "open ones keep the winding of the larger area)"),
+            m.report.messages.end());
+}
+
+// A Moebius strip cannot be wound consistently: one edge stays flipped, and it says so.
+TEST(Orient, moebiusStripIsReported) {
+  Points p;
+  Faces f;
+  const int n = 8;
+  for (int i = 0; i < n; ++i) {
+    const double u = 2 * M_PI * i / n;
+    for (double w : {-0.3, 0.3})
+      p.push_back({(1 + w * std::cos(u / 2)) * std::cos(u), (1 + w * std::cos(u / 2)) * std::sin(u),
+                   w * std::sin(u / 2)});
+  }
+  for (int i = 0; i < n - 1; ++i) f.push_back({2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1});
+  f.push_back({2 * (n - 1), 1, 0, 2 * (n - 1) + 1});  // the half twist joins across
+  const LoadedMesh m = oriented(p, f);
+  EXPECT_NE(m.report.messages.back().find("1 edges stay flipped"), std::string::npos)
+      << m.report.messages.back();
+  EXPECT_EQ(meshlit::mesh_info(m).flipped_edges, 1u);
 }
 
 }  // namespace
