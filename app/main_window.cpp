@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCallbackCommand.h>
@@ -35,6 +34,7 @@
 #include "lighting/mtl.hpp"
 #include "lighting/scene_json.hpp"
 #include "lighting/vtk_scene.hpp"
+#include "meshio/atomic_file.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/read.hpp"
 
@@ -349,29 +349,18 @@ void MainWindow::update_status() {
 }
 
 bool MainWindow::save_scene(const std::string& path, std::string* error) {
-  // Written beside the target and renamed over it: a failure keeps the previous file.
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream out(tmp);
-    out << scene_to_json(scene_);
-    if (!out) {
-      if (error) *error = path + ": cannot write";
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    if (error) *error = path + ": cannot write: " + ec.message();
-    fs::remove(tmp, ec);
+  // Whole or not at all (meshio/atomic_file.hpp): a failure keeps the previous file.
+  try {
+    write_file_atomically(path, scene_to_json(scene_));
+  } catch (const OutputError& e) {
+    if (error) *error = e.what();
     return false;
   }
   return true;
 }
 
-bool MainWindow::save_screenshot(const std::string& path, int width, int height) {
+bool MainWindow::save_screenshot(const std::string& path, int width, int height,
+                                 std::string* error) {
   vtkRenderWindow* w = widget_->renderWindow();
   // At another size: the view is resized for the shot, then given back its own.
   const QSize before = widget_->size();
@@ -384,8 +373,11 @@ bool MainWindow::save_screenshot(const std::string& path, int width, int height)
   bool ok = true;
   try {
     write_image(w, path);
-  } catch (const InputError& e) {
-    QMessageBox::warning(this, "meshlit", QString::fromStdString(e.what()));
+  } catch (const std::exception& e) {  // OutputError, or InputError for another extension
+    if (error)
+      *error = e.what();
+    else
+      QMessageBox::warning(this, "meshlit", QString::fromStdString(e.what()));
     ok = false;
   }
   if (resized) {

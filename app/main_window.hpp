@@ -34,7 +34,9 @@ class MainWindow : public QMainWindow {
   std::string open_path(const std::string& path, bool quiet = false);
   bool save_scene(const std::string& path, std::string* error = nullptr);
   // The view's last frame as a PNG (the window's size, or size x size if given, re-rendered).
-  bool save_screenshot(const std::string& path, int width = 0, int height = 0);
+  // On failure the one-line error goes to `error` if given, else to a message box.
+  bool save_screenshot(const std::string& path, int width = 0, int height = 0,
+                       std::string* error = nullptr);
   void render();
 
   const Scene& scene() const { return scene_; }

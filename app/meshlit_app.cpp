@@ -141,7 +141,11 @@ int main(int argc, char** argv) {
   if (!screenshot.empty()) {
     app.processEvents();
     window.render();
-    return window.save_screenshot(screenshot) ? meshlit::kExitOk : meshlit::kExitRenderFailed;
+    // No message box here: it would wait for a click that never comes.
+    std::string error;
+    if (window.save_screenshot(screenshot, 0, 0, &error)) return meshlit::kExitOk;
+    std::fprintf(stderr, "meshlit: %s\n", error.c_str());
+    return meshlit::kExitOther;
   }
   return app.exec();
 }

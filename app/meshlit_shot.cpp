@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 
 #include <unistd.h>
@@ -24,6 +23,7 @@
 #include "lighting/mtl.hpp"
 #include "lighting/scene_json.hpp"
 #include "lighting/vtk_scene.hpp"
+#include "meshio/atomic_file.hpp"
 #include "meshio/orient.hpp"
 #include "meshio/read.hpp"
 
@@ -37,6 +37,13 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+// Frame k (from 1) of --turntable/--orbit: OUT-0001.png ...
+std::string frame_path(const std::string& out, int k) {
+  char number[32];
+  std::snprintf(number, sizeof number, "-%04d", k);
+  return fs::path(out).replace_extension().string() + number + fs::path(out).extension().string();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,7 +52,8 @@ int main(int argc, char** argv) {
       "Renders MESH under a scene (docs/scene-format.md) offscreen to a PNG or JPEG, with the\n"
       "lighting in meshlit's own shaders. Flags override the scene. With no scene, the\n"
       "default camera, headlight and material frame the mesh.\n"
-      "Exit codes: 0 ok, 2 usage, 3 bad input (mesh or scene), 4 rendering failed.",
+      "Exit codes: 0 ok, 2 usage, 3 bad input (mesh or scene), 4 rendering failed,\n"
+      "1 an output that cannot be written (or anything else).",
       "meshlit-shot"};
   std::string mesh_path, scene_path, out, size, shading, specular, face, vertex, dump_dir;
   CameraFlags camera_flags;
@@ -143,6 +151,9 @@ int main(int argc, char** argv) {
                    out.c_str());
       return int(kExitUsage);
     }
+    // An output that cannot be written (a device, a FIFO, a folder, a missing folder) is
+    // refused before any work; AtomicFile checks again when it writes.
+    check_output(frames_turn > 0 || frames_orbit > 0 ? frame_path(out, 1) : out);
     if (mesh_path.empty()) {
       if (scene.mesh.empty()) {
         std::fprintf(stderr, "meshlit-shot: no mesh: give MESH or a scene with \"mesh\"\n");
@@ -197,10 +208,13 @@ int main(int argc, char** argv) {
       // Five more frames of the same view (the first of them is rendered again, not rebuilt).
       frame_ms = time_frames(window, view.renderer(), 5).frame_ms;
     }
-    if (!dump_dir.empty()) {
-      fs::create_directories(dump_dir);
-      std::ofstream(fs::path(dump_dir) / "vertex.glsl") << view.vertex_source();
-      std::ofstream(fs::path(dump_dir) / "fragment.glsl") << view.fragment_source();
+    if (!dump_dir.empty()) {  // DIR is created if missing; each file written whole or not at all
+      std::error_code ec;
+      fs::create_directories(dump_dir, ec);
+      if (ec) throw OutputError(dump_dir, "cannot create the folder: " + ec.message());
+      write_file_atomically((fs::path(dump_dir) / "vertex.glsl").string(), view.vertex_source());
+      write_file_atomically((fs::path(dump_dir) / "fragment.glsl").string(),
+                            view.fragment_source());
     }
 
     t = Clock::now();
@@ -222,8 +236,6 @@ int main(int argc, char** argv) {
       cam->GetClippingRange(range);
       fixed.camera.clipping_range = std::array<double, 2>{range[0], range[1]};
       const int n = std::max(frames_turn, frames_orbit);
-      const std::string stem = fs::path(out).replace_extension().string(),
-                        ext = fs::path(out).extension().string();
       for (int k = 0; k < n; ++k) {
         const double degrees = 360.0 * k / n;
         if (frames_turn > 0) {
@@ -235,9 +247,7 @@ int main(int argc, char** argv) {
           view.renderer()->ResetCameraClippingRange();
         }
         window->Render();
-        char name[32];
-        std::snprintf(name, sizeof name, "-%04d", k + 1);
-        write_image(window, stem + name + ext);
+        write_image(window, frame_path(out, k + 1));
       }
     }
     const double png_ms = ms_since(t);

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -23,7 +22,6 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotLine.h>
@@ -43,6 +41,7 @@
 #include "lighting/scene_json.hpp"
 #include "lighting/study.hpp"
 #include "lighting/vtk_scene.hpp"
+#include "meshio/atomic_file.hpp"
 #include "meshio/generators.hpp"
 #include "meshio/normal_error.hpp"
 #include "meshio/normals.hpp"
@@ -154,10 +153,7 @@ void heat_map(const std::string& path, const std::vector<double>& err, int w, in
         static_cast<unsigned char>(t < 0 ? 0 : 255 * std::max(0.0, 1 - 2 * t))};
     std::copy(c, c + 3, p + 3 * i);
   }
-  vtkNew<vtkPNGWriter> wr;
-  wr->SetFileName(path.c_str());
-  wr->SetInputData(im);
-  wr->Write();
+  write_image(im, path);  // whole or not at all, every write checked
 }
 
 // ---- plot: error against time, with the Pareto front (no choice both faster and more exact)
@@ -228,7 +224,11 @@ int main(int argc, char** argv) {
   app.add_option("--report", report, "write the Markdown report here (e.g. docs/accuracy.md)");
   return tool_main(app, argc, argv, [&] {
     const auto start = Clock::now();
-    fs::create_directories(out);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw OutputError(out, "cannot create the folder: " + ec.message());
+    check_output(out + "/study.csv");
+    if (!report.empty()) check_output(report);
     std::vector<StudyRow> rows;
     Progress progress(study_steps(quick));
     StudyOptions options;
@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
     for (const HeatMap& h : heat)
       heat_map(out + "/heat-" + h.name + ".png", h.error, h.width, h.height);
     {
-      std::ofstream csv(out + "/study.csv");
+      std::ostringstream csv;
       csv << "study,choice,subject,faces,metric,value,ms\n";
       char v[64], t[64];
       for (const StudyRow& r : rows) {
@@ -254,6 +254,7 @@ int main(int argc, char** argv) {
         csv << r.study << "," << r.choice << "," << r.subject << "," << r.resolution << ","
             << r.metric << "," << v << "," << t << "\n";
       }
+      write_file_atomically(out + "/study.csv", csv.str());
     }
     std::vector<StudyRow> normals_torus, image_hl;
     for (const StudyRow& r : rows) {
@@ -273,7 +274,7 @@ int main(int argc, char** argv) {
           fs::relative(out, fs::path(report).parent_path().empty() ? fs::path(".")
                                                                    : fs::path(report).parent_path())
               .string();
-      std::ofstream(report) << study_report(rows, command, total_s, figures);
+      write_file_atomically(report, study_report(rows, command, total_s, figures));
     }
     std::printf("meshlit-study: %zu measurements in %.1f s; %s/study.csv%s\n", rows.size(), total_s,
                 out.c_str(), report.empty() ? "" : (", " + report).c_str());

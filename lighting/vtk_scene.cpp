@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
-
-#include <unistd.h>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -40,6 +37,7 @@
 
 #include "lighting/camera.hpp"
 #include "lighting/model.hpp"
+#include "meshio/atomic_file.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/normals.hpp"
 #include "meshio/read.hpp"
@@ -573,33 +571,39 @@ bool writable_image_format(const std::string& path) {
   return ext == "png" || ext == "jpg" || ext == "jpeg";
 }
 
-void write_image(vtkRenderWindow* window, const std::string& path) {
+void write_image(vtkImageData* image, const std::string& path) {
   const std::string ext = lowercase_extension(path);
   if (!writable_image_format(path))
     throw InputError(path, "", "cannot write '." + ext + "' images: use .png, .jpg or .jpeg");
-  const auto g = grab(window);
-  const std::string tmp = path + ".partial-" + std::to_string(::getpid()) + "." + ext;
+  check_output(path);  // a device, FIFO or directory is refused before the work
+  // Encoded in memory, then written through AtomicFile: every write checked, nothing partial,
+  // and none of VTK's or libpng's own messages about files.
+  vtkUnsignedCharArray* bytes = nullptr;
   vtkSmartPointer<vtkImageWriter> writer;
   if (ext == "png") {
-    writer = vtkSmartPointer<vtkPNGWriter>::New();
+    auto png = vtkSmartPointer<vtkPNGWriter>::New();
+    png->WriteToMemoryOn();
+    png->SetInputData(image);
+    png->Write();
+    bytes = png->GetResult();
+    writer = png;
   } else {
     auto jpeg = vtkSmartPointer<vtkJPEGWriter>::New();
     jpeg->SetQuality(95);
+    jpeg->WriteToMemoryOn();
+    jpeg->SetInputData(image);
+    jpeg->Write();
+    bytes = jpeg->GetResult();
     writer = jpeg;
   }
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputConnection(g->GetOutputPort());
-  writer->Write();
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp)) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path, "", "cannot write the image");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path, "", "cannot write: " + ec.message());
-  }
+  if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
+    throw OutputError(path, "VTK could not encode the image");
+  write_file_atomically(path, bytes->GetPointer(0), std::size_t(bytes->GetNumberOfValues()));
+}
+
+void write_image(vtkRenderWindow* window, const std::string& path) {
+  const auto g = grab(window);
+  write_image(g->GetOutput(), path);
 }
 
 }  // namespace meshlit

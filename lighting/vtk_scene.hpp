@@ -26,6 +26,7 @@ class vtkRenderWindow;
 class vtkActor;
 class vtkPolyData;
 class vtkMatrix4x4;
+class vtkImageData;
 
 namespace meshlit {
 
@@ -106,10 +107,13 @@ FrameTiming time_frames(vtkRenderWindow* window, vtkRenderer* renderer, int fram
 // The window's last frame as 8-bit RGB, rows from the bottom (as VTK reads them).
 std::vector<unsigned char> read_rgb(vtkRenderWindow* window);
 
-// The window's last frame as a PNG, or a JPEG (quality 95) where `path` ends in .jpg or .jpeg,
-// written beside `path` and renamed over it: a failed write leaves no partial file and an
-// existing `path` as it was. InputError naming `path` on failure or another extension.
+// The window's last frame (or an 8-bit image) as a PNG, or a JPEG (quality 95) where `path`
+// ends in .jpg or .jpeg, encoded in memory and written through AtomicFile
+// (meshio/atomic_file.hpp): whole or not at all, an existing `path` kept on failure, a
+// device, FIFO or directory refused. OutputError naming `path` when it cannot be written;
+// InputError for another extension.
 bool writable_image_format(const std::string& path);
 void write_image(vtkRenderWindow* window, const std::string& path);
+void write_image(vtkImageData* image, const std::string& path);
 
 }  // namespace meshlit

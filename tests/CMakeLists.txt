@@ -244,7 +244,7 @@ add_test(NAME info_controlBytesEscaped COMMAND sh -c "$<TARGET_FILE:meshlit-info
 set_tests_properties(info_controlBytesEscaped PROPERTIES LABELS cli)
 # A real full disk: a 64 KiB tmpfs, where mounting is allowed (root); elsewhere it reports
 # itself skipped (exit 77), label "root".
-add_test(NAME out_fullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${expect} ${gen})
+add_test(NAME out_fullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${expect} ${gen} ${shot} ${cube})
 set_tests_properties(out_fullDisk PROPERTIES LABELS "cli;root" SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # Inspection measures (issue 11, docs/inspection.md), on the file as a user gives it.
@@ -263,6 +263,33 @@ add_test(NAME info_omNextHalfedgeOutOfRange COMMAND ${expect} 3 "bad_om_next_ran
 add_test(NAME info_omFaceCycleNeverCloses COMMAND ${expect} 3 "bad_om_open_cycle.om:face 0: its halfedge cycle does not close" $<TARGET_FILE:meshlit-info> ${td}/bad_om_open_cycle.om)
 set_tests_properties(info_omAsOpenMeshWritesIt info_omVertexCountBeyondTheFile info_omNextHalfedgeOutOfRange
   info_omFaceCycleNeverCloses PROPERTIES LABELS cli TIMEOUT 20)
+
+# Images, shaders, the study's files and the app's saves go through the same writer
+# (issue 10): refused outputs, written-through links, failed writes, kills; one line, exit 1.
+set(teapot ${PROJECT_SOURCE_DIR}/data/meshes/teapot.obj)
+output_test(out_shotLinkToDevFullRefused "cli;osmesa" "ln -s /dev/full full.png && ${expect} 1 'full.png: is a character device, not a regular file' ${shot} ${cube} --size 32x24 -o full.png && test -c /dev/full && test -L full.png && ${only} 'full.png '")
+output_test(out_shotFifoRefused "cli;osmesa" "mkfifo f.png && timeout 60 ${expect} 1 'f.png: is a FIFO, not a regular file' ${shot} ${cube} --size 32x24 -o f.png && test -p f.png && ${only} 'f.png '")
+output_test(out_shotDirectoryRefused "cli;osmesa" "mkdir d.jpg && ${expect} 1 'd.jpg: is a directory, not a regular file' ${shot} ${cube} --size 32x24 -o d.jpg && ${only} 'd.jpg '")
+output_test(out_shotTurntableFrameRefused "cli;osmesa" "mkdir t-0001.png && ${expect} 1 't-0001.png: is a directory' ${shot} ${cube} --size 32x24 --turntable 2 -o t.png && ${only} 't-0001.png '")
+output_test(out_shotMissingFolder "cli;osmesa" "${expect} 1 'nope/x.png: cannot create: No such file or directory' ${shot} ${cube} --size 32x24 -o nope/x.png && ${only} ''")
+output_test(out_shotFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/x.png: cannot create: Not a directory' ${shot} ${cube} --size 32x24 -o f/x.png && ${only} 'f '")
+output_test(out_shotSymlinkWrittenThrough "cli;osmesa" "mkdir t && echo old > t/target.png && ln -s t/target.png link.png && ${shot} ${cube} --size 32x24 -o link.png && test -L link.png && test \"$(od -An -c -j1 -N3 t/target.png | tr -d ' ')\" = PNG && cd t && ${only} 'target.png '")
+foreach(ext png jpg)
+  output_test(out_shotWriteFailsKeepsOld_${ext} "cli;osmesa" "echo good > x.${ext} && (ulimit -f 1; trap '' XFSZ; ${expect} 1 'x.${ext}: cannot write: File too large' ${shot} ${teapot} --size 200x150 -o x.${ext}) && test \"$(cat x.${ext})\" = good && ${only} 'x.${ext} '")
+endforeach()
+output_test(out_shotLongestNames "cli;osmesa" "for t in 0 1; do for k in 1 2; do MESHLIT_NO_TMPFILE=$t ${shot} ${cube} --size 32x24 -o ${long}.png || exit 1; done; done && ${only} '${long}.png '")
+# Killed at moments spread over a 2000x2000 render and its PNG: SIGKILL (unnamed file) and
+# SIGTERM (hidden temporary); nothing partial, whenever the signal lands.
+output_test(out_shotKilledLeavesNothing "cli;osmesa" "for w in 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8; do ${killer} KILL $w k big.png ${shot} ${teapot} --size 2000x2000 -o k/big.png && ${killer} TERM $w k big.png env MESHLIT_NO_TMPFILE=1 ${shot} ${teapot} --size 2000x2000 -o k/big.png || exit 1; done")
+# --dump-shaders: DIR is created if missing; one that cannot be, or a file in it that cannot
+# be written, is exit 1 with one line and no image.
+output_test(out_shotDumpShadersWritten "cli;osmesa" "${shot} ${cube} --size 32x24 --dump-shaders new/sh -o x.png && test -s new/sh/vertex.glsl && test -s new/sh/fragment.glsl && cd new/sh && ${only} 'fragment.glsl vertex.glsl '")
+output_test(out_shotDumpShadersFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/sh: cannot create the folder: Not a directory' ${shot} ${cube} --size 32x24 --dump-shaders f/sh -o x.png && ${only} 'f '")
+output_test(out_shotDumpShadersUnwritable "cli;osmesa" "mkdir sh && (ulimit -f 1; trap '' XFSZ; ${expect} 1 'sh/vertex.glsl: cannot write: File too large' ${shot} ${cube} --size 32x24 --dump-shaders sh -o x.png) && ${only} 'sh ' && test -z \"$(ls -A sh)\"")
+output_test(out_studyFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/s: cannot create the folder: Not a directory' env -u DISPLAY $<TARGET_FILE:meshlit-study> --quick --out f/s && ${only} 'f '")
+add_test(NAME app_screenshotUnwritable COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" ${expect} 1 "nope/x.png: cannot create: No such file or directory"
+  $<TARGET_FILE:meshlit> --screenshot ${out}/nope/x.png --size 64x48 ${cube})
+set_tests_properties(app_screenshotUnwritable PROPERTIES LABELS app TIMEOUT 60 ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}")
 # --orient (docs/inspection.md): the box wound inconsistently reads back as the file's 8
 # vertices with no copy, closed, consistent, volume +8; meshlit-normals --orient writes a mesh
 # that reads back the same without --orient; meshlit-shot --orient renders it.

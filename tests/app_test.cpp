@@ -181,7 +181,31 @@ class AppTest : public QObject {
     const Scene back = read_scene_file(path);
     QCOMPARE(QString::fromStdString(scene_to_json(back)),
              QString::fromStdString(scene_to_json(w.scene())));
-    QVERIFY(!std::filesystem::exists(path + ".partial"));
+    for (const auto& e : std::filesystem::directory_iterator(MESHLIT_OUT))
+      QVERIFY2(e.path().filename().string().find(".meshlit-") == std::string::npos,
+               "a temporary was left");
+  }
+
+  // A scene that cannot be saved keeps the file it would replace and says why in one line;
+  // a screenshot that cannot be written says why instead of a message box when asked.
+  void failedSavesKeepTheOldFileAndSayWhy() {
+    MainWindow w;
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_SCENE, true)), QString());
+    const std::string file = std::string(MESHLIT_OUT) + "/app-not-a-folder";
+    std::ofstream(file) << "keep\n";
+    std::string error;
+    QVERIFY(!w.save_scene(file + "/x.json", &error));
+    QCOMPARE(QString::fromStdString(error),
+             QString::fromStdString(file + "/x.json: cannot create: Not a directory"));
+    QVERIFY(!w.save_screenshot(file + "/x.png", 0, 0, &error));
+    QCOMPARE(QString::fromStdString(error),
+             QString::fromStdString(file + "/x.png: cannot create: Not a directory"));
+    QVERIFY(!w.save_scene("/dev/full", &error));
+    QVERIFY(error.find("is a character device") != std::string::npos);
+    std::ifstream in(file);
+    std::string text;
+    std::getline(in, text);
+    QCOMPARE(QString::fromStdString(text), QString("keep"));
   }
 };
 
