@@ -310,11 +310,8 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     return;
   }
 
-  const char* body = c.pos();
-  // The header's last line ends at the '\n' after end_header.
-  while (body < c.end() && *body != '\n') ++body;
-  if (body < c.end()) ++body;
-  PlyBinary in(body, c.end(), format == "binary_big_endian", b.path());
+  // The body starts after the line end of end_header's line ("\n", "\r\n" or a lone "\r").
+  PlyBinary in(c.next_line_start(), c.end(), format == "binary_big_endian", b.path());
   for (const PlyElement& e : elements) {
     const bool is_vertex = &e == vertex_el, is_face = &e == face_el;
     const char* what = e.name.c_str();

@@ -3,6 +3,7 @@
 // ASCII STL parsers walk a file with, and its number parsing. Numbers go through
 // std::from_chars, which rounds correctly (OpenMesh 9.0's readers parse floats).
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -26,17 +27,16 @@ class TextCursor {
       : p_(bytes.data()), end_(bytes.data() + bytes.size()), path_(path) {}
 
   // Moves to the next line; false at the end of the file.
+  // A line ends at "\n", "\r\n" or a lone "\r" (old Mac files), or at the end of the file.
   bool next_line() {
-    if (started_) {
-      p_ = line_end_;
-      if (p_ == end_) return false;
-      ++p_;  // the '\n'
-    }
+    if (started_) p_ = next_;
     started_ = true;
     if (p_ >= end_) return false;
     ++line_;
-    const void* nl = std::memchr(p_, '\n', std::size_t(end_ - p_));
-    line_end_ = nl ? static_cast<const char*>(nl) : end_;
+    const char* nl = next_of('\n', nl_);
+    const char* cr = next_of('\r', cr_);
+    line_end_ = std::min(nl, cr);
+    next_ = line_end_ == end_ ? end_ : line_end_ + (line_end_ == cr && cr + 1 == nl ? 2 : 1);
     return true;
   }
   std::size_t line() const { return line_; }
@@ -126,6 +126,8 @@ class TextCursor {
   const char* pos() const { return p_; }
   const char* line_end() const { return line_end_; }
   const char* end() const { return end_; }
+  // Where the line after the current one starts (end() after the last).
+  const char* next_line_start() const { return next_; }
 
  private:
   const char* p_;
@@ -134,6 +136,18 @@ class TextCursor {
   std::size_t line_ = 0;
   bool started_ = false;
   const std::string& path_;
+  const char* next_ = nullptr;  // where the line after this one starts
+  // The next '\n' and '\r' at or after p_ (end_ if none), each found once: a file with no
+  // '\n' at all is not searched to its end again for every line.
+  const char* nl_ = nullptr;
+  const char* cr_ = nullptr;
+  const char* next_of(char ch, const char*& found) {
+    if (!found || found < p_) {
+      const void* f = std::memchr(p_, ch, std::size_t(end_ - p_));
+      found = f ? static_cast<const char*>(f) : end_;
+    }
+    return found;
+  }
 };
 
 }  // namespace meshlit::detail

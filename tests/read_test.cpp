@@ -428,6 +428,101 @@ TEST(ReadObj, CrlfLineEndingsReadLikeLf) {
   EXPECT_TRUE(crlf.report.messages.empty()) << joined(crlf.report.messages);
 }
 
+TEST(ReadObj, OldMacLineEndingsReadLikeLf) {
+  const std::string bytes = meshlit::read_file_bytes(data("obj_cr.obj"));
+  ASSERT_EQ(bytes.find('\n'), std::string::npos) << "obj_cr.obj has a '\\n' (make_binary.py)";
+  ASSERT_NE(bytes.find('\r'), std::string::npos);
+  // Its first line, a comment, used to be the whole file: "no faces: the mesh is empty".
+  const LoadedMesh cr = meshlit::read_mesh_file(data("obj_cr.obj"));
+  const LoadedMesh lf = meshlit::read_mesh_file(data("obj_features.obj"));
+  expect_same_points_bitwise(cr, lf);
+  EXPECT_EQ(file_faces(cr), file_faces(lf));
+  EXPECT_EQ(cr.file_corner_normals, lf.file_corner_normals);
+  EXPECT_EQ(cr.material_library, lf.material_library);
+  EXPECT_TRUE(cr.report.messages.empty()) << joined(cr.report.messages);
+}
+
+// `text` with every "\n" written as `eol`; only up to and including the line of end_header
+// when `header_only` (a binary PLY's body keeps its bytes).
+std::string with_line_ends(const std::string& text, const std::string& eol, bool header_only) {
+  std::size_t stop = text.size();
+  if (header_only) stop = text.find("end_header\n") + std::strlen("end_header\n");
+  std::string out;
+  for (std::size_t i = 0; i < stop; ++i) out += text[i] == '\n' ? eol : std::string(1, text[i]);
+  return out + text.substr(stop);
+}
+
+struct LineEndCase {
+  const char* name;
+  const char* file;
+  const char* format;  // for read_mesh_bytes
+  bool header_only;
+};
+void PrintTo(const LineEndCase& c, std::ostream* os) {
+  *os << c.file;
+}
+
+const LineEndCase kLineEnds[] = {
+    {"obj", "obj_features.obj", "obj", false},
+    {"off", "ok_cube.off", "off", false},
+    {"plyAscii", "ok_cube_ascii.ply", "ply", false},
+    {"plyAsciiFacesFirst", "ok_face_before_vertex_normals_ascii.ply", "ply", false},
+    {"plyBinaryHeader", "ok_cube_binary_le.ply", "ply", true},
+    {"stlAscii", "ok_cube_ascii.stl", "stl", false},
+};
+
+class LineEnds : public ::testing::TestWithParam<LineEndCase> {};
+
+// Every text format (and a binary PLY's header) with CR-only and CRLF line ends: the same
+// mesh as with LF, the same line numbers in messages.
+TEST_P(LineEnds, crAndCrlfReadLikeLf) {
+  const LineEndCase& c = GetParam();
+  const std::string lf_bytes = read_text(data(c.file));
+  ASSERT_EQ(lf_bytes.find('\r'), std::string::npos);
+  const LoadedMesh lf = meshlit::read_mesh_bytes(lf_bytes, c.format, c.file);
+  for (const char* eol : {"\r", "\r\n"}) {
+    SCOPED_TRACE(eol[1] ? "CRLF" : "CR");
+    const LoadedMesh m =
+        meshlit::read_mesh_bytes(with_line_ends(lf_bytes, eol, c.header_only), c.format, c.file);
+    expect_same_points_bitwise(m, lf);
+    EXPECT_EQ(file_faces(m), file_faces(lf));
+    EXPECT_EQ(m.file_corner_normals, lf.file_corner_normals);
+    EXPECT_EQ(m.report.messages, lf.report.messages);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, LineEnds, ::testing::ValuesIn(kLineEnds),
+                         [](const ::testing::TestParamInfo<LineEndCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+// Errors name the same line whatever the line ends.
+TEST(LineEnds, errorsNameTheSameLineWithCrOrCrlf) {
+  const std::pair<const char*, const char*> files[] = {{"bad_nan.obj", "obj"},
+                                                       {"bad_truncated.off", "off"},
+                                                       {"bad_face_index.ply", "ply"},
+                                                       {"bad_four_vertices.stl", "stl"}};
+  for (const auto& [file, format] : files) {
+    const std::string lf_bytes = read_text(data(file));
+    std::string lf_place;
+    try {
+      (void)meshlit::read_mesh_bytes(lf_bytes, format, file);
+    } catch (const InputError& e) {
+      lf_place = e.place();
+    }
+    ASSERT_NE(lf_place.find("line "), std::string::npos) << file;
+    for (const char* eol : {"\r", "\r\n"}) {
+      SCOPED_TRACE(std::string(file) + (eol[1] ? " CRLF" : " CR"));
+      try {
+        (void)meshlit::read_mesh_bytes(with_line_ends(lf_bytes, eol, false), format, file);
+        ADD_FAILURE() << "read without an error";
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.place(), lf_place) << e.what();
+      }
+    }
+  }
+}
+
 // ---------------------------------------------------------------- PLY elements in any order
 
 // The normal each cube vertex has in ok_face_before_vertex_normals_*.ply and cube_ply(): the

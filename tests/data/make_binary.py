@@ -9,6 +9,7 @@ the output is the same on every machine (explicit byte orders, no timestamps).
   ok_cube_binary_be_float.ply  the same, binary big-endian, float32 x y z, uint8/int32 lists
   ok_cube_binary.stl      the 12 triangles of ok_cube_ascii.stl, binary
   obj_crlf.obj            obj_features.obj with CRLF line endings
+  obj_cr.obj              obj_features.obj with old Mac line endings (CR only)
   bad_truncated_binary.ply  binary PLY whose body ends inside vertex 5
   bad_face_index_binary.ply binary PLY whose face 1 names vertex 7 of 3
   bad_count.stl           binary STL declaring 13 triangles but holding 12
@@ -254,6 +255,7 @@ def main():
     text = open(os.path.join(HERE, "obj_features.obj"), "rb").read()
     assert b"\r" not in text
     write("obj_crlf.obj", text.replace(b"\n", b"\r\n"))
+    write("obj_cr.obj", text.replace(b"\n", b"\r"))
 
     # Elements in any order: the faces first (their indices name vertices not read yet), each
     # vertex with a normal, as in ok_face_before_vertex_normals_ascii.ply.
