@@ -89,6 +89,21 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
                          std::to_string(84 + 50ull * count) + " bytes) but the file has " +
                          std::to_string(size) + " bytes");
   }
+  if (size >= 84) {
+    // "solid" starts the header of some binary STL files too: unless the line after it starts
+    // a facet (or ends the solid), this is no ASCII STL, and its size says no binary STL.
+    TextCursor peek(bytes, b.path());
+    peek.next_line();
+    while (peek.next_line() && peek.at_line_end(false)) {
+    }
+    const std::string_view next = peek.word();
+    if (next != "facet" && next != "endsolid")
+      throw InputError(b.path(), "header",
+                       "neither ASCII STL (no 'facet' after 'solid ...') nor binary STL (84 + 50 x " +
+                           std::to_string(count) + " = " + std::to_string(84 + 50ull * count) +
+                           " bytes for its count of " + std::to_string(count) +
+                           " triangles; the file has " + std::to_string(size) + " bytes)");
+  }
   TextCursor c(bytes, b.path());
   Welder w(b);
   std::uint32_t v[3];

@@ -741,6 +741,11 @@ const BadCase kBad[] = {
     // A second face element used to be read past, its faces lost without a word.
     {"PlyTwoFaceElements", "bad_two_face_elements.ply", "header", "two 'face' elements"},
     {"StlTriangleCountDisagreesWithSize", "bad_count.stl", "header", "declares 13 triangles"},
+    // Its header starts with "solid": it was parsed as ASCII ("unexpected '\x00...' in ASCII
+    // STL", or "truncated ASCII STL").
+    {"StlBinaryWithSolidHeaderAndWrongCount", "bad_binary_stl_solid_header.stl", "header",
+     "neither ASCII STL (no 'facet' after 'solid ...') nor binary STL (84 + 50 x 13 = 734 bytes "
+     "for its count of 13 triangles; the file has 684 bytes)"},
     {"StlAsciiTruncatedBeforeEndsolid", "bad_truncated_ascii.stl", "line 11", "endsolid"},
     {"StlFacetWithFourVertices", "bad_four_vertices.stl", "line 7", "more than 3 vertices"},
     {"VtpThatIsNotXml", "bad_not_xml.vtp", "", "VTK could not read"},

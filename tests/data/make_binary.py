@@ -13,6 +13,8 @@ the output is the same on every machine (explicit byte orders, no timestamps).
   bad_truncated_binary.ply  binary PLY whose body ends inside vertex 5
   bad_face_index_binary.ply binary PLY whose face 1 names vertex 7 of 3
   bad_count.stl           binary STL declaring 13 triangles but holding 12
+  bad_binary_stl_solid_header.stl  the same with a header starting "solid" (neither binary
+                          nor ASCII)
   bad_version.om          an OM header ('OM', 'P') with a version no OpenMesh supports
   ok_cube.om              the cube as OpenMesh 9.0 writes it (version 2.2: double positions,
                           halfedge, vertex and face topology in 8-bit integers)
@@ -73,9 +75,9 @@ def ply_body(order, coord, points, faces):
     return bytes(out)
 
 
-def stl_binary(header_text, triangles, declared=None):
+def stl_binary(header_text, triangles, declared=None, solid_header=False):
     header = header_text.encode("ascii")
-    assert not header.startswith(b"solid") and len(header) <= 80
+    assert solid_header == header.startswith(b"solid") and len(header) <= 80
     tris = list(triangles)
     out = bytearray(header.ljust(80, b"\0"))
     out += struct.pack("<I", len(tris) if declared is None else declared)
@@ -293,6 +295,11 @@ def main():
 
     write("bad_count.stl",
           stl_binary("binary STL: meshlit test, declares 13 of 12", cube_triangles(), declared=13))
+    # Some writers start a binary STL's header with "solid": with a wrong count it is neither
+    # binary STL (the size) nor ASCII STL (no 'facet' after the first line).
+    write("bad_binary_stl_solid_header.stl",
+          stl_binary("solid meshlit test: binary, declares 13 of 12", cube_triangles(),
+                     declared=13, solid_header=True))
 
     # OMFormat::Header: magic 'O' 'M', mesh type 'P', version byte, then n_vertices, n_faces,
     # n_edges (uint32 each). Version 0xff (7.31) is newer than any OpenMesh writes, so the
