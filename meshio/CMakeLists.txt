@@ -17,11 +17,14 @@ add_library(meshlit_meshio
   read_ply.cpp
   read_stl.cpp
   read_vtk.cpp
+  vtk_check.cpp
   teapot.cpp
   write.cpp
 )
 add_library(meshlit::meshio ALIAS meshlit_meshio)
+# zlib: vtk_check.cpp decompresses a .vtp's cell offsets to bound what VTK will allocate.
+find_package(ZLIB REQUIRED)
 target_include_directories(meshlit_meshio PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshlit_meshio
   PUBLIC OpenMeshCore Threads::Threads
-  PRIVATE meshlit_warnings VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+  PRIVATE meshlit_warnings ZLIB::ZLIB VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)

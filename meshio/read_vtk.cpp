@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include <vtkCallbackCommand.h>
@@ -18,10 +19,10 @@
 #include <vtkSmartPointer.h>
 #include <vtkStringOutputWindow.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtksys/SystemTools.hxx>
 
 #include "meshio/builder.hpp"
 #include "meshio/read.hpp"
+#include "meshio/vtk_check.hpp"
 
 namespace meshlit::detail {
 namespace {
@@ -45,102 +46,23 @@ struct ErrorCatcher {
   }
 };
 
-// VTK 9.1's legacy reader crashes on some truncated cell lists and silently invents indices
-// for others, so an ASCII file's geometry sections are counted here first: POINTS n must be
-// followed by 3n numbers, and a cell list "POLYGONS n size" by exactly `size` integers that
-// make n cells (or, in the newer layout, OFFSETS and CONNECTIVITY arrays of the declared
-// lengths). Attribute data after the geometry is VTK's to read. Binary files are not checked.
-void check_legacy_ascii(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
-  std::size_t pos = 0, line = 1;
-  auto next_line_start = [&] {
-    const std::size_t nl = bytes.find('\n', pos);
-    pos = nl == std::string::npos ? bytes.size() : nl + 1;
-    ++line;
-  };
-  for (int i = 0; i < 2 && pos < bytes.size(); ++i) next_line_start();  // version, title
-  std::size_t token_line = line;
-  auto token = [&]() -> std::string {
-    while (pos < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[pos]))) {
-      if (bytes[pos] == '\n') ++line;
-      ++pos;
-    }
-    token_line = line;
-    const std::size_t start = pos;
-    while (pos < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[pos]))) ++pos;
-    return bytes.substr(start, pos - start);
-  };
-  if (token() != "ASCII") return;
-  auto fail = [&](const std::string& cause) {
-    throw InputError(path, "line " + std::to_string(token_line), cause);
-  };
-  auto count = [&](const char* what) -> long long {
-    const std::string t = token();
-    char* end = nullptr;
-    const long long v = std::strtoll(t.c_str(), &end, 10);
-    if (t.empty() || *end != '\0' || v < 0)
-      fail(std::string("expected ") + what + ", found '" + t + "'");
-    return v;
-  };
-  auto skip_numbers = [&](long long n, const std::string& section) {
-    for (long long i = 0; i < n; ++i) {
-      const std::string t = token();
-      if (t.empty())
-        fail("truncated " + section + ": file ends after " + std::to_string(i) + " of its " +
-             std::to_string(n) + " values");
-    }
-  };
-  for (;;) {
-    const std::string kw = token();
-    if (kw.empty()) return;
-    if (kw == "DATASET") {
-      token();
-    } else if (kw == "POINTS") {
-      const long long n = count("a point count");
-      token();  // the type
-      skip_numbers(3 * n, "POINTS");
-    } else if (kw == "VERTICES" || kw == "LINES" || kw == "POLYGONS" || kw == "TRIANGLE_STRIPS") {
-      const long long cells = count("a cell count"), size = count("a list size");
-      const std::size_t save_pos = pos, save_line = line;
-      if (token() == "OFFSETS") {
-        token();  // the type
-        skip_numbers(cells, kw + " OFFSETS");
-        if (token() != "CONNECTIVITY") fail(kw + ": expected CONNECTIVITY after the offsets");
-        token();
-        skip_numbers(size, kw + " CONNECTIVITY");
-        continue;
-      }
-      pos = save_pos;
-      line = save_line;
-      long long used = 0;
-      for (long long c = 0; c < cells; ++c) {
-        const std::string t = token();
-        if (t.empty())
-          fail("truncated " + kw + ": file ends after " + std::to_string(c) + " of its " +
-               std::to_string(cells) + " cells");
-        char* end = nullptr;
-        const long long k = std::strtoll(t.c_str(), &end, 10);
-        if (*end != '\0' || k < 0) fail(kw + ": expected a cell size, found '" + t + "'");
-        used += 1 + k;
-        if (used > size)
-          fail(kw + " declares " + std::to_string(size) + " values but its cells need more");
-        skip_numbers(k, kw);
-      }
-      if (used != size)
-        fail(kw + " declares " + std::to_string(size) + " values but its cells use " +
-             std::to_string(used));
-    } else {
-      return;  // POINT_DATA, CELL_DATA, FIELD ...: attributes, not geometry
-    }
-  }
-}
-
 }  // namespace
 
 void read_vtk_polydata(const std::string& path, bool xml, MeshBuilder& b) {
-  if (!vtksys::SystemTools::FileExists(path, true))
-    throw InputError(path, "", "cannot open: No such file or directory");
-  if (!xml) check_legacy_ascii(path);
+  // VTK reads the bytes, never the path: only a regular file's bytes get this far.
+  read_vtk_bytes(read_file_bytes(path), xml, b);
+}
+
+void read_vtk_bytes(const std::string& bytes, bool xml, MeshBuilder& b) {
+  const std::string& path = b.path();
+  std::string legacy;
+  if (xml) {
+    check_vtp(bytes, path);
+  } else {
+    legacy = check_legacy_vtk(bytes, path);
+    if (legacy.size() > std::size_t(std::numeric_limits<int>::max()))
+      throw InputError(path, "", "a legacy VTK file of 2 GiB or more (VTK 9.1 reads at most 2 GiB from memory)");
+  }
   // Errors reach the observer; anything VTK would print goes to a string window meanwhile.
   ErrorCatcher errors;
   vtkNew<vtkCallbackCommand> cb;
@@ -166,12 +88,14 @@ void read_vtk_polydata(const std::string& path, bool xml, MeshBuilder& b) {
   vtkNew<vtkPolyDataReader> legacy_reader;
   if (xml) {
     xml_reader->AddObserver(vtkCommand::ErrorEvent, cb);
-    xml_reader->SetFileName(path.c_str());
+    xml_reader->ReadFromInputStringOn();
+    xml_reader->SetInputString(bytes);
     xml_reader->Update();
     pd = xml_reader->GetOutput();
   } else {
     legacy_reader->AddObserver(vtkCommand::ErrorEvent, cb);
-    legacy_reader->SetFileName(path.c_str());
+    legacy_reader->ReadFromInputStringOn();
+    legacy_reader->SetBinaryInputString(legacy.data(), static_cast<int>(legacy.size()));
     const bool is_polydata = legacy_reader->IsFilePolyData();
     if (!is_polydata)
       throw InputError(path, "header",

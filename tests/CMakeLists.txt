@@ -298,3 +298,16 @@ add_test(NAME normals_orientWritesConsistentMesh COMMAND sh -c "$<TARGET_FILE:me
 add_test(NAME shot_orient COMMAND ${expect} 0 "" env -u DISPLAY ${shot} --orient ${td}/fix_cube_inconsistent_winding.obj --size 64x48 -o ${out}/oriented.png)
 set_tests_properties(info_orientInconsistentCube normals_orientWritesConsistentMesh PROPERTIES LABELS cli)
 set_tests_properties(shot_orient PROPERTIES LABELS "cli;osmesa")
+# Hostile VTK files (issue 10), checked before VTK 9.1 reads them (meshio/vtk_check.cpp): it
+# segfaulted on these, ran out of memory, or took truncated data with exit 0.
+foreach(f bad_vtk_lowercase_ascii_truncated bad_vtk_points_overflow bad_vtk_negative_size bad_vtk_short_normals
+    bad_vtk_binary_truncated_polygons bad_vtk_binary_cell_too_big bad_vtk_binary_huge_count)
+  add_test(NAME info_${f}Refused COMMAND ${expect} 3 "${f}.vtk:line " $<TARGET_FILE:meshlit-info> ${td}/${f}.vtk)
+  set_tests_properties(info_${f}Refused PROPERTIES LABELS cli TIMEOUT 20)
+endforeach()
+foreach(f bad_vtp_short_base64 bad_vtp_huge_point_count bad_vtp_offset_beyond_connectivity)
+  add_test(NAME info_${f}Refused COMMAND ${expect} 3 "${f}.vtp:line " $<TARGET_FILE:meshlit-info> ${td}/${f}.vtp)
+  set_tests_properties(info_${f}Refused PROPERTIES LABELS cli TIMEOUT 20)
+endforeach()
+add_test(NAME info_vtkChecked_okLayouts COMMAND sh -c "for f in ok_cube_binary.vtk ok_quad_v5_metadata.vtk ok_cube_binary.vtp ok_cube_appended.vtp; do $<TARGET_FILE:meshlit-info> ${td}/$f >/dev/null || exit 1; done")
+set_tests_properties(info_vtkChecked_okLayouts PROPERTIES LABELS cli)

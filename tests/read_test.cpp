@@ -680,6 +680,21 @@ TEST(ReadVtk, XmlPolyDataKeepsPolygonsAndDoubles) {
   EXPECT_TRUE(m.report.messages.empty()) << joined(m.report.messages);
 }
 
+// Valid files in the layouts the checks walk (vtk_check.cpp): binary legacy, 5.1 with METADATA
+// blocks (cut out before VTK reads), XML inline zlib-compressed and appended raw.
+TEST(ReadVtk, checkedLayoutsLoadWhole) {
+  for (const char* f : {"ok_cube_binary.vtk", "ok_cube_binary.vtp", "ok_cube_appended.vtp"}) {
+    const LoadedMesh m = meshlit::read_mesh_file(data(f));
+    EXPECT_EQ(m.mesh.n_vertices(), 8u) << f;
+    EXPECT_EQ(m.mesh.n_faces(), 6u) << f;
+    EXPECT_EQ(boundary_edges(m.mesh), 0u) << f;
+    EXPECT_EQ(point(m, 6), Vec3d(1.75, 0.0, 3.75)) << f;
+  }
+  const LoadedMesh q = meshlit::read_mesh_file(data("ok_quad_v5_metadata.vtk"));
+  EXPECT_EQ(q.mesh.n_vertices(), 4u);
+  EXPECT_EQ(q.mesh.n_faces(), 1u);
+}
+
 TEST(ReadVtk, LegacyTriangleStripBecomesConsistentTriangles) {
   const LoadedMesh m = meshlit::read_mesh_file(data("ok_strip.vtk"));
   EXPECT_EQ(m.format, "vtk");
@@ -771,6 +786,37 @@ const BadCase kBad[] = {
     {"OmTwoDimensionalPositions", "bad_om_positions_2d.om", "byte 16", "positions of 2"},
     {"OmNanCoordinate", "bad_om_nan.om", "vertex 3", "not a finite number"},
     {"OmVersion1FaceIndexOutOfRange", "bad_om_v1_index_range.om", "face 4", "vertex 8"},
+    // Legacy .vtk, checked before VTK 9.1 sees it (vtk_check.cpp): it segfaulted on the cell
+    // lists, allocated whatever a count said, or took truncated data as read.
+    {"VtkLowercaseAsciiTruncatedPolygons", "bad_vtk_lowercase_ascii_truncated.vtk", "line 11",
+     "the file ends where POLYGONS value 3 should be"},
+    {"VtkWordAmongTheIndices", "bad_vtk_word_among_indices.vtk", "line 10", "found 'one'"},
+    {"VtkIndexBeyondInt", "bad_vtk_index_beyond_int.vtk", "line 10", "found '5000000000'"},
+    {"VtkPointCountWhoseTripleOverflows", "bad_vtk_points_overflow.vtk", "line 5",
+     "3074457345618258603 is more than a file of"},
+    {"VtkIndexPastThePoints", "bad_vtk_index_range.vtk", "line 9", "refers to point 7"},
+    {"VtkNegativeListSize", "bad_vtk_negative_size.vtk", "line 9", "found '-4'"},
+    {"VtkPointDataScalarsShort", "bad_vtk_short_point_data.vtk", "line 15",
+     "POINT_DATA SCALARS value 2"},
+    {"VtkNormalsShort", "bad_vtk_short_normals.vtk", "line 15", "POINT_DATA NORMALS value 6"},
+    {"VtkVersion5LastOffsetNotConnectivitySize", "bad_vtk_v5_last_offset.vtk", "line 10",
+     "the last offset is 4 but the connectivity has 3 values"},
+    {"VtkBinaryTruncatedPolygons", "bad_vtk_binary_truncated_polygons.vtk", "line 8",
+     "POLYGONS needs 120 bytes of binary data but only 38 are left"},
+    {"VtkBinaryCellLargerThanTheList", "bad_vtk_binary_cell_too_big.vtk", "line 7",
+     "cell 1 has 100 points, more than the list has left"},
+    {"VtkBinaryHugeCountOnATinyBody", "bad_vtk_binary_huge_count.vtk", "line 5",
+     "1000000000 is more than a file of 347 bytes"},
+    // .vtp: VTK 9.1 read past a short base64 block (faces made up, exit 0) and allocated
+    // whatever a count said.
+    {"VtpBase64ShorterThanItsHeader", "bad_vtp_short_base64.vtp", "line 12",
+     "its header says 96 bytes but the base64 data holds 64"},
+    {"VtpBillionPoints", "bad_vtp_huge_point_count.vtp", "line 7",
+     "3000000000 values are needed but the array holds 24"},
+    {"VtpBillionPolygons", "bad_vtp_huge_polygon_count.vtp", "line 15",
+     "1000000000 values are needed but the array holds 6"},
+    {"VtpOffsetBeyondTheConnectivity", "bad_vtp_offset_beyond_connectivity.vtp", "line 12",
+     "1000000000 values are needed but the array holds 24"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

@@ -22,6 +22,11 @@ the output is the same on every machine (explicit byte orders, no timestamps).
                           mesh), vertex normals, face colours, vertex status
   ok_cube_v1.om           the cube in the 1.x layout: faces as vertex index lists
   bad_om_*.om             the cube with one thing broken each (write_om_files says which)
+  ok_cube_binary.vtk      the cube as binary legacy VTK (big-endian float points, int cells)
+  bad_vtk_binary_*.vtk    the same broken: cut inside POLYGONS, a cell larger than the list,
+                          a point count of 10^9 on a 200-byte body
+  ok_cube_*.vtp           the cube as XML PolyData: inline base64 zlib-compressed, appended raw
+  bad_vtp_*.vtp           a base64 block shorter than its header says, 10^9 points or polygons
   ok_face_before_vertex_normals_binary.ply  the cube, binary little-endian, its face element
                           before its vertex element, x y z nx ny nz per vertex
 """
@@ -240,6 +245,84 @@ def write_om_files():
     write("bad_om_v1_index_range.om", bytes(v1))
 
 
+
+# ---------------------------------------------------------------- VTK legacy binary and XML
+def vtk_binary(points=CUBE_POINTS, faces=CUBE_QUADS, declared_points=None, cells=None):
+    """Binary legacy VTK 3.0: big-endian float32 points, POLYGONS as big-endian int32s."""
+    n = len(points) if declared_points is None else declared_points
+    if cells is None:
+        cells = [v for f in faces for v in (len(f),) + tuple(f)]
+    return (b"# vtk DataFile Version 3.0\nmeshlit test, written by make_binary.py\nBINARY\n"
+            b"DATASET POLYDATA\nPOINTS %d float\n" % n +
+            b"".join(struct.pack(">3f", *p) for p in points) +
+            b"\nPOLYGONS %d %d\n" % (len(faces), len(cells)) +
+            struct.pack(">%di" % len(cells), *cells) + b"\n")
+
+
+def vtp(body_points, body_conn, body_offsets, n_points=8, n_polys=6, compressor=None,
+        extra_root=""):
+    """XML PolyData with the three arrays given as (format, text) and the rest around them."""
+    comp = ' compressor="%s"' % compressor if compressor else ""
+    def array(typ, name, comps, fmt_text, offset=None):
+        fmt, text = fmt_text
+        attrs = 'type="%s" Name="%s"%s format="%s"' % (
+            typ, name, ' NumberOfComponents="%d"' % comps if comps else "", fmt)
+        if fmt == "appended":
+            return "        <DataArray %s offset=\"%d\"/>\n" % (attrs, text)
+        return "        <DataArray %s>\n          %s\n        </DataArray>\n" % (attrs, text)
+    return ('<?xml version="1.0"?>\n<!-- meshlit test, written by make_binary.py -->\n'
+            '<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" header_type="UInt32"%s%s>\n'
+            '  <PolyData>\n    <Piece NumberOfPoints="%d" NumberOfPolys="%d">\n      <Points>\n%s'
+            '      </Points>\n      <Polys>\n%s%s      </Polys>\n    </Piece>\n  </PolyData>\n'
+            % (comp, extra_root, n_points, n_polys, array("Float32", "Points", 3, body_points),
+               array("Int32", "connectivity", 0, body_conn), array("Int32", "offsets", 0, body_offsets)))
+
+
+def write_vtk_files():
+    import base64
+    import zlib
+    write("ok_cube_binary.vtk", vtk_binary())
+    full = vtk_binary()
+    write("bad_vtk_binary_truncated_polygons.vtk", full[:full.index(b"POLYGONS") + 12 + 40])
+    cells = [v for f in CUBE_QUADS for v in (len(f),) + tuple(f)]
+    cells[5] = 100  # the second cell claims 100 points
+    write("bad_vtk_binary_cell_too_big.vtk", vtk_binary(cells=cells))
+    write("bad_vtk_binary_huge_count.vtk", vtk_binary(declared_points=10 ** 9))
+
+    pts = struct.pack("<24f", *[c for p in CUBE_POINTS for c in p])
+    conn = struct.pack("<24i", *[v for f in CUBE_QUADS for v in f])
+    offs = struct.pack("<6i", *range(4, 25, 4))
+
+    def b64_plain(data):
+        return ("binary", base64.b64encode(struct.pack("<I", len(data)) + data).decode())
+
+    def b64_zlib(data):
+        z = zlib.compress(data, 9)
+        header = struct.pack("<4I", 1, 1 << 15, len(data), len(z))
+        return ("binary", base64.b64encode(header).decode() + base64.b64encode(z).decode())
+
+    write("ok_cube_binary.vtp", vtp(b64_zlib(pts), b64_zlib(conn), b64_zlib(offs),
+                                    compressor="vtkZLibDataCompressor").encode() +
+          b"</VTKFile>\n")
+    appended = b"".join(struct.pack("<I", len(d)) + d for d in (pts, conn, offs))
+    write("ok_cube_appended.vtp",
+          vtp(("appended", 0), ("appended", 4 + len(pts)), ("appended", 8 + len(pts) + len(conn))).encode() +
+          b'  <AppendedData encoding="raw">\n   _' + appended + b"\n  </AppendedData>\n</VTKFile>\n")
+    # The connectivity's header says 96 bytes; its base64 holds 64 (VTK invented the rest).
+    short_conn = ("binary", base64.b64encode(struct.pack("<I", len(conn)) + conn[:64]).decode())
+    write("bad_vtp_short_base64.vtp", vtp(b64_plain(pts), short_conn, b64_plain(offs)).encode() +
+          b"</VTKFile>\n")
+    write("bad_vtp_huge_point_count.vtp", vtp(b64_plain(pts), b64_plain(conn), b64_plain(offs),
+                                              n_points=10 ** 9).encode() + b"</VTKFile>\n")
+    write("bad_vtp_huge_polygon_count.vtp", vtp(b64_plain(pts), b64_plain(conn), b64_plain(offs),
+                                                n_polys=10 ** 9).encode() + b"</VTKFile>\n")
+    # Offsets that claim 10^9 connectivity values (VTK allocated them before reading).
+    big_offs = struct.pack("<6i", 4, 8, 12, 16, 20, 10 ** 9)
+    write("bad_vtp_offset_beyond_connectivity.vtp",
+          vtp(b64_zlib(pts), b64_zlib(conn), b64_zlib(big_offs),
+              compressor="vtkZLibDataCompressor").encode() + b"</VTKFile>\n")
+
+
 def main():
     # Ordinary files, also read by OpenMesh in the comparison test.
     write("ok_cube_binary_le.ply",
@@ -306,6 +389,7 @@ def main():
     # reader stops at the header without reading any chunk.
     write("bad_version.om", b"OMP\xff" + struct.pack("<3I", 3, 1, 3))
     write_om_files()
+    write_vtk_files()
 
     for name in sorted(os.listdir(HERE)):
         if name.endswith(".stl") and open(os.path.join(HERE, name), "rb").read(5) == b"solid":

@@ -1,0 +1,40 @@
+#pragma once
+// Internal to meshio: VTK polydata from bytes (read_vtk.cpp), and the structural checks run
+// on those bytes before VTK 9.1 sees them. No VTK header here: VTK stays inside read_vtk.cpp.
+//
+// Legacy .vtk (ASCII and binary), check_legacy_vtk: the file is walked as vtkPolyDataReader
+// walks it (header, DATASET POLYDATA, POINTS, VERTICES/LINES/POLYGONS/TRIANGLE_STRIPS in the
+// pre-5.0 layout or as OFFSETS/CONNECTIVITY, FIELD, POINT_DATA/CELL_DATA and every attribute
+// and LOOKUP_TABLE in them): every count is bounded by the bytes present, every declared value
+// must be there (a number of its type in ASCII, whole bytes in binary), every cell list must
+// make exactly its cells, and every point index must be < the point count. VTK 9.1 crashed on
+// truncated or inconsistent cell lists, allocated whatever a count said, and accepted truncated
+// ASCII data silently. METADATA blocks (component names, information keys: nothing meshlit
+// uses) are cut out of what VTK reads, since what VTK consumes there depends on its key registry.
+//
+// XML .vtp, check_vtp: every DataArray of every Piece is located (inline ASCII, inline base64,
+// appended raw or base64; zlib-compressed or not), and its declared size must be backed by the
+// bytes present and cover what the Piece's counts need; cell offsets are decoded and must rise
+// from 0 to at most the connectivity's length. VTK 9.1 read past short base64 blocks (inventing
+// faces) and allocated whatever NumberOfPoints said.
+//
+// Both also refuse a file whose counts would need more than 80% of the available memory.
+
+#include <string>
+
+#include "meshio/builder.hpp"
+
+namespace meshlit::detail {
+
+// Throws InputError (file `path`) when the legacy file's structure is not backed by its bytes;
+// returns the bytes VTK is to read (the file without its METADATA blocks).
+std::string check_legacy_vtk(const std::string& bytes, const std::string& path);
+
+// Throws InputError when a .vtp's arrays are not backed by its bytes.
+void check_vtp(const std::string& bytes, const std::string& path);
+
+// The polydata in `bytes` (XML if `xml`, else legacy) into `b`, after the check; b.finish()
+// is the caller's.
+void read_vtk_bytes(const std::string& bytes, bool xml, MeshBuilder& b);
+
+}  // namespace meshlit::detail
