@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
       "print one JSON line of stage times (ms) on stdout: read_ms, normals_ms, shader_ms (the "
       "first "
       "frame less a steady one: building the program), first_frame_ms, frame_ms (mean of 5 more "
-      "frames), png_ms, total_ms");
+      "frames), png_ms, total_ms, and image_estimate_mib (the memory the image is expected to "
+      "need)");
   return tool_main(app, argc, argv, [&] {
     Scene scene;
     std::string scene_dir = ".";
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
     const Material front = resolve(Material{}, layered(from_file, scene.material));
     const Material back = resolve(front, scene.back_material);
 
-    OffscreenContext context(scene.width, scene.height);
+    OffscreenContext context(scene.width, scene.height, false, samples);
     vtkGenericOpenGLRenderWindow* window = context.window();
     window->SetMultiSamples(samples);
     SceneView view;
@@ -258,6 +259,9 @@ int main(int argc, char** argv) {
                                          {"first_frame_ms", first_ms},
                                          {"frame_ms", frame_ms},
                                          {"png_ms", png_ms},
+                                         {"image_estimate_mib",
+                                          image_memory_bytes(scene.width, scene.height, samples) /
+                                              (1 << 20)},
                                          {"total_ms", ms_since(start)}}
                               .dump()
                               .c_str());

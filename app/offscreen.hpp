@@ -10,12 +10,18 @@ class vtkGenericOpenGLRenderWindow;
 
 namespace meshlit {
 
+// The peak memory an image of width x height pixels drawn with `samples` multisamples takes,
+// rendered and written, in bytes: measured, 47 bytes a pixel, 71 with 2..4 samples.
+double image_memory_bytes(int width, int height, int samples);
+
 class OffscreenContext {
  public:
   // A core-profile context (3.2 or later) with a width x height RGBA buffer, made current.
-  // Throws RenderError naming what failed. `compatibility`: a compatibility-profile context
-  // instead, with the fixed-function pipeline (for the independent check in the tests).
-  OffscreenContext(int width, int height, bool compatibility = false);
+  // Throws RenderError naming what failed, or when the image would need more than 80 % of the
+  // memory available (image_memory_bytes; `samples`: the multisamples it will be drawn with).
+  // `compatibility`: a compatibility-profile context instead, with the fixed-function
+  // pipeline (for the independent check in the tests).
+  OffscreenContext(int width, int height, bool compatibility = false, int samples = 0);
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;

@@ -51,7 +51,15 @@ struct OffscreenContext::Impl {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
 };
 
-OffscreenContext::OffscreenContext(int width, int height, bool compatibility)
+double image_memory_bytes(int width, int height, int samples) {
+  // Peak resident memory of meshlit-shot less that of a 64x48 image, measured at 1000^2 to
+  // 4000^2 (docs/reliability.md): 45..46.1 bytes a pixel, 68.5..70.3 with multisampling
+  // (llvmpipe gives 2, 3 and 4 samples the same buffers; 1 is none). The OSMesa buffer, VTK's
+  // colour and depth framebuffers, the read-back RGB and the encoder's copies.
+  return (samples > 1 ? 71.0 : 47.0) * double(width) * double(height);
+}
+
+OffscreenContext::OffscreenContext(int width, int height, bool compatibility, int samples)
     : impl_(std::make_unique<Impl>()) {
   // clang-format off
   const int core[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
@@ -60,12 +68,12 @@ OffscreenContext::OffscreenContext(int width, int height, bool compatibility)
   const int compat[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                         OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
   // clang-format on
-  // The buffer here, and VTK's colour and depth framebuffers twice over: about 20 bytes a pixel.
-  const double need = 20.0 * double(width) * double(height);
+  const double need = image_memory_bytes(width, height, samples);
   const std::size_t have = available_memory();
   if (have > 0 && need > 0.8 * double(have))
-    throw RenderError("a " + std::to_string(width) + "x" + std::to_string(height) +
-                      " image needs about " + std::to_string(std::size_t(need / (1 << 20))) +
+    throw RenderError("a " + std::to_string(width) + "x" + std::to_string(height) + " image" +
+                      (samples > 1 ? " with " + std::to_string(samples) + " samples" : "") +
+                      " needs about " + std::to_string(std::size_t(need / (1 << 20))) +
                       " MiB; " + std::to_string(have >> 20) + " MiB are available");
   impl_->context = OSMesaCreateContextAttribs(compatibility ? compat : core, nullptr);
   if (!impl_->context)

@@ -311,3 +311,6 @@ foreach(f bad_vtp_short_base64 bad_vtp_huge_point_count bad_vtp_offset_beyond_co
 endforeach()
 add_test(NAME info_vtkChecked_okLayouts COMMAND sh -c "for f in ok_cube_binary.vtk ok_quad_v5_metadata.vtk ok_cube_binary.vtp ok_cube_appended.vtp; do $<TARGET_FILE:meshlit-info> ${td}/$f >/dev/null || exit 1; done")
 set_tests_properties(info_vtkChecked_okLayouts PROPERTIES LABELS cli)
+# The image memory estimate is not below meshlit-shot's measured peak (docs/reliability.md).
+add_test(NAME shot_imageMemoryEstimateCoversThePeak COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/image_memory_test.py ${shot} ${cube})
+set_tests_properties(shot_imageMemoryEstimateCoversThePeak PROPERTIES LABELS "cli;osmesa" TIMEOUT 120)
