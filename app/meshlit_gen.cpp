@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "normals in .obj and .ply): sphere, ellipsoid (icospheres, --resolution = level),\n"
       "torus, uvsphere (--resolution = cells around). Samples: cube, quadtorus,\n"
       "heightfield, teapot (--resolution = divisions per patch).\n"
-      "Exit codes: 0 ok, 2 usage, 3 cannot write.",
+      "Exit codes: 0 ok, 2 usage, 1 the output cannot be written.",
       "meshlit-gen"};
   std::string kind, out;
   int resolution = -1;

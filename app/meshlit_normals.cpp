@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
       "OBJ: positions %.17g, vn to 9 digits, f v//vn per corner. PLY: binary, nx ny nz\n"
       "per vertex, crease vertices split (extra copies after the file's vertices).\n"
       "The file's vertices and faces are kept, in its order, even where the loader had to\n"
-      "copy vertices for OpenMesh. Exit codes: 0 ok, 2 usage, 3 bad input.",
+      "copy vertices for OpenMesh. Exit codes: 0 ok, 2 usage, 3 bad input, 1 the output\n"
+      "cannot be written.",
       "meshlit-normals"};
   std::string in, out, face = "newell", vertex = "uniform";
   double crease = 180;
