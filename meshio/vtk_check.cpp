@@ -628,6 +628,8 @@ class Vtp {
       if (pc.points > 0) {
         const XmlArray* a = find("Points", nullptr);
         if (!a) fail(pc.at, "the piece has " + std::to_string(pc.points) + " points but no Points array");
+        if (attr(*a, "NumberOfComponents") != "3")
+          fail(a->at, "the Points array must have NumberOfComponents=\"3\"");
         values += need(*a, pc.points, "Points");
       }
       static const char* kCells[4] = {"Verts", "Lines", "Strips", "Polys"};

@@ -7,12 +7,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DMESHLIT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build-fuzz -j2 --target fuzz_obj fuzz_off fuzz_ply fuzz_stl fuzz_scene >/dev/null
+cmake --build build-fuzz -j2 --target fuzz_obj fuzz_off fuzz_ply fuzz_stl fuzz_scene fuzz_om fuzz_vtk fuzz_vtp >/dev/null
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # OpenMesh and VTK are not instrumented; leaks inside them are not ours (none seen so far).
 export ASAN_OPTIONS=detect_leaks=1
 status=0
-for target in obj off ply stl scene; do
+for target in obj off ply stl scene om vtk vtp; do
   seeds=build-fuzz/seeds-$target corpus=build-fuzz/corpus-$target
   rm -rf "$seeds"; mkdir -p "$seeds" "$corpus"
   if [ "$target" = scene ]; then
@@ -22,6 +22,9 @@ for target in obj off ply stl scene; do
     cp data/meshes/*."$target" tests/data/*."$target" "$seeds"/ 2>/dev/null || true
   fi
   echo "fuzz_$target: $(ls "$seeds" | wc -l) seeds, ${seconds}s"
+  # VTK 9.1's XML and legacy readers leak on some of their own error paths (an array iterator in
+  # vtkXMLReader::ReadArrayValues): tests/fuzz/lsan_vtk.supp names them; meshlit's leaks still count.
+  case $target in vtk|vtp) export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan_vtk.supp ;; *) unset LSAN_OPTIONS ;; esac
   if ! (cd build-fuzz && ./tests/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
           -print_final_stats=1 "corpus-$target" "seeds-$target" > "fuzz-$target.log" 2>&1); then
     echo "fuzz_$target FAILED: see build-fuzz/fuzz-$target.log"; tail -30 "build-fuzz/fuzz-$target.log"; status=1

@@ -817,6 +817,8 @@ const BadCase kBad[] = {
      "1000000000 values are needed but the array holds 6"},
     {"VtpOffsetBeyondTheConnectivity", "bad_vtp_offset_beyond_connectivity.vtp", "line 12",
      "1000000000 values are needed but the array holds 24"},
+    {"VtpPointsOfTwoComponents", "bad_vtp_points_two_components.vtp", "line 7",
+     "must have NumberOfComponents=\"3\""},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};
