@@ -28,7 +28,7 @@ vtk_module_autoinit(TARGETS meshlit-shot MODULES VTK::RenderingOpenGL2)
 # OSMesa glue.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(VTK REQUIRED COMPONENTS GUISupportQt)
-add_executable(meshlit meshlit_app.cpp main_window.cpp main_window.hpp scene_panel.cpp scene_panel.hpp overlays.cpp)
+add_executable(meshlit meshlit_app.cpp main_window.cpp main_window.hpp scene_panel.cpp scene_panel.hpp)
 set_target_properties(meshlit PROPERTIES AUTOMOC ON)
 target_link_libraries(meshlit PRIVATE meshlit::lighting meshlit::meshio Qt5::Widgets VTK::GUISupportQt
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersSources VTK::FiltersCore meshlit_warnings)

@@ -138,6 +138,10 @@ MainWindow::MainWindow(QWidget* parent)
   toggle("&Face normals", "Shift+N", &OverlayFlags::face_normals);
   toggle("&Light markers", "L", &OverlayFlags::lights);
   toggle("&Degenerate faces, Newell/cross over 5 degrees apart", "D", &OverlayFlags::suspect_faces);
+  toggle("&Boundary edges, a colour per loop", "B", &OverlayFlags::boundary);
+  toggle("&Non-manifold edges and vertices", "Shift+B", &OverlayFlags::non_manifold);
+  toggle("F&lipped faces (winding against their neighbours')", "Shift+F", &OverlayFlags::flipped);
+  toggle("&Components, a colour each", "Shift+C", &OverlayFlags::components);
   viewm->addAction("Disagreement angle...", this, [this] {
     bool ok = false;
     const double a = QInputDialog::getDouble(
@@ -213,6 +217,7 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
     }
     scene.material = layered(from_file, scene.material);
     apply_camera_flags(camera_flags_, scene.camera);  // checked in main
+    if (background_) scene.background = *background_;
     view_->set_mesh(*mesh, scene);  // these throw before anything is replaced
     {
       const Material front = resolve(Material{}, scene.material),

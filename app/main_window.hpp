@@ -4,11 +4,12 @@
 // Edits that change only values re-render at once; a structural one rebuilds the shader once.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <QMainWindow>
 
-#include "app/overlays.hpp"
+#include "lighting/overlays.hpp"
 #include "lighting/camera.hpp"
 #include "lighting/scene.hpp"
 #include "lighting/vtk_scene.hpp"
@@ -56,6 +57,8 @@ class MainWindow : public QMainWindow {
   int program_builds() const;
   // Camera flags from the command line, applied over every scene opened after this.
   void set_camera_flags(const CameraFlags& flags) { camera_flags_ = flags; }
+  // --background, over every scene opened after this.
+  void set_background(const std::optional<Rgb>& background) { background_ = background; }
   // A standard view of the framing camera (View menu): the scene's explicit position and focal
   // point, azimuth, elevation and zoom are cleared so that the view is what is seen.
   void set_view(Camera::View view);
@@ -81,6 +84,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_ = nullptr;
   double frame_ms_ = 0, build_ms_ = 0;
   CameraFlags camera_flags_;
+  std::optional<Rgb> background_;
 };
 
 }  // namespace meshlit

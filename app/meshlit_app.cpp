@@ -17,10 +17,12 @@
 #include "app/main_window.hpp"
 #include "app/tool_main.hpp"
 #include "lighting/camera.hpp"
+#include "lighting/overlays.hpp"
 #include "meshio/errors.hpp"
 
 int main(int argc, char** argv) {
-  std::string path, screenshot, show;
+  std::string path, screenshot, show, background_text;
+  std::optional<double> glyph_scale;
   int width = 0, height = 0;
   meshlit::CameraFlags camera_flags;
   // A number flag: the whole word must be a finite number.
@@ -46,7 +48,12 @@ int main(int argc, char** argv) {
           "  --show LIST            overlays, comma-separated: wireframe, vertex-normals, "
           "face-normals,\n"
           "                         lights, suspects (degenerate faces, Newell/cross over 5 "
-          "degrees apart)\n"
+          "degrees apart),\n"
+          "                         boundary, non-manifold, flipped, components "
+          "(docs/inspection.md)\n"
+          "  --glyph-scale F        normal glyphs' length, a fraction of the diagonal "
+          "(default 0.03)\n"
+          "  --background R,G,B     each in [0, 1]: over the scene's background\n"
           "  --up AXIS              +X, -X, +Y, -Y, +Z, -Z or x,y,z: the scene's camera.view_up\n"
           "  --view NAME            front, back, left, right, top, bottom, iso (camera.view)\n"
           "  --azimuth DEG, --elevation DEG, --zoom F   over camera.azimuth, .elevation, .zoom\n"
@@ -69,6 +76,14 @@ int main(int argc, char** argv) {
       if (!number("--zoom", argv[++i], camera_flags.zoom)) return meshlit::kExitUsage;
     } else if (a == "--show" && i + 1 < argc) {
       show = argv[++i];
+    } else if (a == "--background" && i + 1 < argc) {
+      background_text = argv[++i];
+    } else if (a == "--glyph-scale" && i + 1 < argc) {
+      if (!number("--glyph-scale", argv[++i], glyph_scale)) return meshlit::kExitUsage;
+      if (!(*glyph_scale > 0)) {
+        std::fprintf(stderr, "meshlit: --glyph-scale: expected a number > 0, got '%s'\n", argv[i]);
+        return meshlit::kExitUsage;
+      }
     } else if (a == "--size" && i + 1 < argc) {
       if (!meshlit::parse_size(argv[++i], width, height)) {
         std::fprintf(stderr, "meshlit: --size: expected WxH with each 1..16384, got '%s'\n",
@@ -86,25 +101,19 @@ int main(int argc, char** argv) {
     }
   }
   meshlit::OverlayFlags f;
-  for (std::size_t b = 0; b < show.size();) {
-    std::size_t e = show.find(',', b);
-    if (e == std::string::npos) e = show.size();
-    const std::string item = show.substr(b, e - b);
-    if (item == "wireframe")
-      f.wireframe = true;
-    else if (item == "vertex-normals")
-      f.vertex_normals = true;
-    else if (item == "face-normals")
-      f.face_normals = true;
-    else if (item == "lights")
-      f.lights = true;
-    else if (item == "suspects")
-      f.suspect_faces = true;
-    else {
-      std::fprintf(stderr, "meshlit: --show: unknown overlay '%s' (see --help)\n", item.c_str());
+  if (const std::string bad = meshlit::parse_overlay_list(show, f); !bad.empty()) {
+    std::fprintf(stderr, "meshlit: %s\n", bad.c_str());
+    return meshlit::kExitUsage;
+  }
+  if (glyph_scale) f.glyph_scale = *glyph_scale;
+  std::optional<meshlit::Rgb> background;
+  if (!background_text.empty()) {
+    meshlit::Rgb c;
+    if (const std::string bad = meshlit::parse_background(background_text, c); !bad.empty()) {
+      std::fprintf(stderr, "meshlit: %s\n", bad.c_str());
       return meshlit::kExitUsage;
     }
-    b = e + 1;
+    background = c;
   }
   {
     meshlit::Camera check;
@@ -125,6 +134,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   meshlit::MainWindow window;
   window.overlay_flags() = f;
+  window.set_background(background);
   window.set_camera_flags(camera_flags);
   if (width > 0) window.view_widget()->setFixedSize(width, height);
   window.resize(1100, 750);

@@ -21,6 +21,7 @@
 #include "lighting/camera.hpp"
 #include "lighting/model.hpp"
 #include "lighting/mtl.hpp"
+#include "lighting/overlays.hpp"
 #include "lighting/scene_json.hpp"
 #include "lighting/vtk_scene.hpp"
 #include "meshio/atomic_file.hpp"
@@ -61,6 +62,8 @@ int main(int argc, char** argv) {
   int samples = 0, frames_turn = 0, frames_orbit = 0;
   bool no_specialize = false, stats = false, orient = false;
   std::string lighting = "shader";
+  std::string show, background;
+  double glyph_scale = OverlayFlags{}.glyph_scale;
   app.add_option("MESH", mesh_path, "mesh file (wins over the scene's \"mesh\")");
   app.add_option("--scene", scene_path, "scene file (JSON)");
   app.add_option("-o,--output", out,
@@ -99,6 +102,14 @@ int main(int argc, char** argv) {
   app.add_flag("--orient", orient,
                "wind every component coherently before normals and rendering (closed ones "
                "outward; docs/inspection.md)");
+  app.add_option("--show", show,
+                 std::string("overlays over the surface, comma-separated: ") + kOverlayNames +
+                     " (docs/inspection.md)");
+  app.add_option("--glyph-scale", glyph_scale,
+                 "normal glyphs' length, a fraction of the mesh's diagonal")
+      ->check(finite_range(1e-9, 1e9))
+      ->capture_default_str();
+  app.add_option("--background", background, "R,G,B, each in [0, 1]: over the scene's background");
   app.add_flag("--no-specialize", no_specialize,
                "one shader holding every feature, for comparison");
   app.add_option("--dump-shaders", dump_dir,
@@ -143,6 +154,15 @@ int main(int argc, char** argv) {
                              : vertex == "file"  ? VertexNormalSource::file
                                                  : VertexNormalSource::uniform;
     if (crease >= 0) scene.normals.crease_angle_degrees = crease;
+    OverlayFlags overlay_flags;
+    overlay_flags.glyph_scale = glyph_scale;
+    for (const std::string& bad : {parse_overlay_list(show, overlay_flags),
+                                   background.empty() ? std::string()
+                                                      : parse_background(background, scene.background)})
+      if (!bad.empty()) {
+        std::fprintf(stderr, "meshlit-shot: %s\n", bad.c_str());
+        return int(kExitUsage);
+      }
     if (const std::string bad = apply_camera_flags(camera_flags, scene.camera); !bad.empty()) {
       std::fprintf(stderr, "meshlit-shot: %s\n", bad.c_str());
       return int(kExitUsage);
@@ -199,6 +219,9 @@ int main(int argc, char** argv) {
     view.set_mesh(mesh, scene);
     const double normals_ms = view.stats().normals_ms;
     view.set_scene(scene, front, back, !no_specialize);
+    Overlays overlays(view.renderer());
+    overlays.set_mesh(mesh);
+    overlays.update(view, overlay_flags);
     t = Clock::now();
     window->Render();
     const double first_ms = ms_since(t);
@@ -247,6 +270,7 @@ int main(int argc, char** argv) {
           cam->Azimuth(360.0 / n);
           view.renderer()->ResetCameraClippingRange();
         }
+        overlays.update(view, overlay_flags);
         window->Render();
         write_image(window, frame_path(out, k + 1));
       }

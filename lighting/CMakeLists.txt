@@ -23,6 +23,7 @@ add_library(meshlit_lighting
   camera.cpp
   study.cpp
   vtk_scene.cpp
+  overlays.cpp
 )
 add_library(meshlit::lighting ALIAS meshlit_lighting)
 target_include_directories(meshlit_lighting PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -30,4 +31,4 @@ target_link_libraries(meshlit_lighting
   PUBLIC meshlit::meshio glm::glm
   PRIVATE nlohmann_json::nlohmann_json meshlit_warnings
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel VTK::CommonCore VTK::IOImage
-    VTK::FiltersCore)
+    VTK::FiltersCore VTK::FiltersSources)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "meshio/normals.hpp"
+#include "meshio/orient.hpp"
 
 namespace meshlit {
 
@@ -250,6 +251,103 @@ MeshInfo mesh_info(const LoadedMesh& lm) {
       info.winding_consistent())
     info.genus = genus;
   return info;
+}
+
+MeshTopology mesh_topology(const LoadedMesh& lm) {
+  MeshTopology out;
+  const FaceTable t = face_table(lm.mesh);
+  const std::size_t nc = t.corner_vertex.size(), nf = t.face_count();
+  std::vector<std::uint32_t> file_corner(nc), corner_face(nc);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c) {
+      file_corner[c] = lm.file_vertex[t.corner_vertex[c]];
+      corner_face[c] = std::uint32_t(f);
+    }
+  struct Side {
+    std::uint64_t key;
+    std::uint32_t low, high;  // this face's corners at the lower and higher vertex
+  };
+  std::vector<Side> sides(nc);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
+    for (std::uint32_t c = b; c < e; ++c) {
+      const std::uint32_t n = c + 1 == e ? b : c + 1, u = file_corner[c], w = file_corner[n];
+      sides[c] = u < w ? Side{(std::uint64_t(u) << 32) | w, c, n}
+                       : Side{(std::uint64_t(w) << 32) | u, n, c};
+    }
+  }
+  std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) { return a.key < b.key; });
+  std::vector<std::uint32_t> fan(nc), comp(nf);
+  for (std::uint32_t c = 0; c < nc; ++c) fan[c] = c;
+  for (std::uint32_t f = 0; f < nf; ++f) comp[f] = f;
+  auto find = [](std::vector<std::uint32_t>& p, std::uint32_t x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  };
+  auto join = [&](std::vector<std::uint32_t>& p, std::uint32_t a, std::uint32_t b) {
+    a = find(p, a);
+    b = find(p, b);
+    if (a != b) p[std::max(a, b)] = std::min(a, b);
+  };
+  std::vector<std::uint32_t> boundary_sides;
+  for (std::size_t i = 0; i < nc;) {
+    std::size_t j = i + 1;
+    for (; j < nc && sides[j].key == sides[i].key; ++j) {
+      join(fan, sides[i].low, sides[j].low);
+      join(fan, sides[i].high, sides[j].high);
+      join(comp, corner_face[sides[i].low], corner_face[sides[j].low]);
+    }
+    const MeshTopology::Edge edge{std::uint32_t(sides[i].key >> 32), std::uint32_t(sides[i].key)};
+    if (j - i == 1) {
+      out.boundary_edges.push_back(edge);
+      boundary_sides.push_back(std::uint32_t(i));
+    }
+    if (j - i > 2) out.non_manifold_edges.push_back(edge);
+    i = j;
+  }
+  // Non-manifold vertices: corners at one file vertex in more than one fan.
+  std::vector<std::uint32_t> first_fan(lm.file_vertex_count, kNoCorner);
+  std::vector<char> bad(lm.file_vertex_count, 0);
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    const std::uint32_t v = file_corner[c], r = find(fan, c);
+    if (first_fan[v] == kNoCorner)
+      first_fan[v] = r;
+    else if (first_fan[v] != r)
+      bad[v] = 1;
+  }
+  for (std::uint32_t v = 0; v < lm.file_vertex_count; ++v)
+    if (bad[v]) out.non_manifold_vertices.push_back(v);
+  // Boundary loops: boundary edges joined where their corners share a fan (as mesh_info).
+  std::vector<std::uint32_t> loop(boundary_sides.size()), fan_loop(nc, kNoCorner);
+  for (std::uint32_t l = 0; l < loop.size(); ++l) {
+    loop[l] = l;
+    const Side& s = sides[boundary_sides[l]];
+    for (std::uint32_t corner : {s.low, s.high}) {
+      std::uint32_t& owner = fan_loop[find(fan, corner)];
+      if (owner == kNoCorner)
+        owner = l;
+      else
+        join(loop, owner, l);
+    }
+  }
+  std::vector<std::uint32_t> loop_number(loop.size(), kNoCorner);
+  for (std::uint32_t l = 0; l < loop.size(); ++l) {
+    std::uint32_t& n = loop_number[find(loop, l)];
+    if (n == kNoCorner) n = std::uint32_t(out.boundary_loops++);
+    out.boundary_loop.push_back(n);
+  }
+  std::vector<std::uint32_t> number(nf, kNoCorner);
+  out.face_component.resize(nf);
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    std::uint32_t& n = number[find(comp, f)];
+    if (n == kNoCorner) n = std::uint32_t(out.components++);
+    out.face_component[f] = n;
+  }
+  const std::vector<Vec3d> points(t.points.begin(), t.points.begin() + lm.file_vertex_count);
+  const OrientResult o = orient_faces(points, t.face_start, file_corner);
+  for (std::uint32_t f = 0; f < nf; ++f)
+    if (o.flip[f]) out.flipped_faces.push_back(f);
+  return out;
 }
 
 }  // namespace meshlit

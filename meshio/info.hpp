@@ -79,4 +79,22 @@ struct MeshInfo {
 
 MeshInfo mesh_info(const LoadedMesh& m);
 
+// The same topology element by element, for the overlays that draw it (lighting/overlays.hpp),
+// by mesh_info's rules: edges are pairs of file vertices (the loader's copies are the vertex
+// they copy), file vertex i is mesh vertex i.
+struct MeshTopology {
+  using Edge = std::pair<std::uint32_t, std::uint32_t>;  // (lower, higher) file vertex
+  std::vector<Edge> boundary_edges;                      // one face
+  std::vector<std::uint32_t> boundary_loop;              // per boundary edge, from 0
+  std::size_t boundary_loops = 0;
+  std::vector<Edge> non_manifold_edges;                  // three faces or more
+  std::vector<std::uint32_t> non_manifold_vertices;      // more than one fan
+  // Mesh faces whose winding disagrees with their component's: those --orient would reverse
+  // (orient.hpp: closed components outward, open ones by the larger area).
+  std::vector<std::uint32_t> flipped_faces;
+  std::vector<std::uint32_t> face_component;  // per mesh face, in order of first faces
+  std::size_t components = 0;
+};
+MeshTopology mesh_topology(const LoadedMesh& m);
+
 }  // namespace meshlit

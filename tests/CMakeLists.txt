@@ -104,12 +104,27 @@ add_test(NAME shot_viewUpAlongFramedView COMMAND ${expect} 3 "view_up is paralle
 add_test(NAME shot_fileNormals COMMAND sh -c "$<TARGET_FILE:meshlit-normals> ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj -o ${out}/cube-vn.obj --crease 60 && env -u DISPLAY ${shot} ${out}/cube-vn.obj --vertex-normals file --size 64x48 -o ${out}/vn.png")
 add_test(NAME shot_fileNormalsMissing COMMAND ${expect} 3 "has none" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --vertex-normals file -o ${out}/x.png)
 set_tests_properties(shot_viewUpAlongFramedView shot_fileNormals shot_fileNormalsMissing PROPERTIES LABELS "cli;osmesa")
+# Overlays (lighting/overlays.hpp, docs/inspection.md): image checks through OSMesa, and the
+# --show / --background flags of both tools.
+target_sources(render_tests PRIVATE overlay_test.cpp)
+target_compile_definitions(render_tests PRIVATE MESHLIT_TEST_DATA="${td}")
+set(box ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj)
+add_test(NAME shot_showUnknownOverlay COMMAND ${expect} 2 "--show: unknown overlay 'bogus'" ${shot} ${box} --show wireframe,bogus -o ${out}/x.png)
+add_test(NAME app_showUnknownOverlay COMMAND ${expect} 2 "--show: unknown overlay 'bogus'" $<TARGET_FILE:meshlit> --show bogus ${box})
+add_test(NAME shot_backgroundOutOfRange COMMAND ${expect} 2 "--background: expected R,G,B" ${shot} ${box} --background 0,1.5,0 -o ${out}/x.png)
+add_test(NAME app_backgroundNotANumber COMMAND ${expect} 2 "--background: expected R,G,B" $<TARGET_FILE:meshlit> --background nan,0,0 ${box})
+add_test(NAME shot_showEveryOverlay COMMAND ${expect} 0 "" env -u DISPLAY ${shot} ${td}/fix_cube_inconsistent_winding.obj
+  --show wireframe,vertex-normals,face-normals,lights,suspects,boundary,non-manifold,flipped,components
+  --glyph-scale 0.1 --background 1,1,1 --turntable 2 --size 64x48 -o ${out}/overlays.png)
+set_tests_properties(shot_showUnknownOverlay app_showUnknownOverlay shot_backgroundOutOfRange app_backgroundNotANumber
+  PROPERTIES LABELS cli)
+set_tests_properties(shot_showEveryOverlay PROPERTIES LABELS "cli;osmesa")
 
 # The desktop app in a real X window: Xvfb is started by the test's own command (xvfb-run).
 # Its reference image comes from meshlit-shot (a fixture), never from OSMesa in this process.
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(app_tests app_test.cpp ${PROJECT_SOURCE_DIR}/app/main_window.cpp ${PROJECT_SOURCE_DIR}/app/main_window.hpp
-  ${PROJECT_SOURCE_DIR}/app/scene_panel.cpp ${PROJECT_SOURCE_DIR}/app/scene_panel.hpp ${PROJECT_SOURCE_DIR}/app/overlays.cpp)
+  ${PROJECT_SOURCE_DIR}/app/scene_panel.cpp ${PROJECT_SOURCE_DIR}/app/scene_panel.hpp)
 set_target_properties(app_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(app_tests PRIVATE meshlit::lighting meshlit::meshio Qt5::Widgets Qt5::Test VTK::GUISupportQt
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::IOImage VTK::FiltersSources VTK::FiltersCore meshlit_warnings)
