@@ -249,7 +249,8 @@ output_test(out_genTerminatedLeavesNoTemporary cli "${killer} TERM open k ok.obj
 set(mutate ${CMAKE_CURRENT_SOURCE_DIR}/mutant_smoke.sh ${PROJECT_SOURCE_DIR}/scripts/mutants.py)
 add_test(NAME mutants_everyMeshFormat COMMAND ${mutate} ${out}/mutants-mesh 200 1 --files
   ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj ${td}/ok_cube.off ${td}/ok_cube_ascii.ply ${td}/ok_cube_binary_le.ply
-  ${td}/ok_cube_binary_be_float.ply ${td}/ok_cube_ascii.stl ${td}/ok_cube_binary.stl ${td}/ok_polys.vtp ${td}/ok_strip.vtk
+  ${td}/ok_cube_binary_be_float.ply ${td}/ok_cube_ascii.stl ${td}/ok_cube_binary.stl ${td}/ok_polys.vtp ${td}/ok_cube_binary.vtp
+  ${td}/ok_strip.vtk ${td}/ok_cube_binary.vtk ${td}/ok_cube.om ${td}/ok_cube_attributes.om
   -- $<TARGET_FILE:meshlit-info> {})
 add_test(NAME mutants_scene COMMAND ${mutate} ${out}/mutants-scene 200 2 --files ${scenes}/spotlight.json
   -- env -u DISPLAY ${shot} ${cube} --scene {} --size 32x24 -o ${out}/mutant.png)
