@@ -106,7 +106,8 @@ TEST_P(AtomicFileTest, notCommittedLeavesTheOldFileAndNoTemporary) {
   {
     AtomicFile f(at("a.txt"));
     f.write("new new new", 11);
-    if (named()) EXPECT_EQ(entries(dir_).size(), 2u);  // the hidden temporary, while open
+    // The hidden temporary is there while the file is open; the unnamed one never shows.
+    EXPECT_EQ(entries(dir_).size(), named() ? 2u : 1u);
   }
   EXPECT_EQ(slurp(at("a.txt")), "old");
   EXPECT_EQ(entries(dir_), std::set<std::string>{"a.txt"});
