@@ -37,7 +37,7 @@ class RenderError : public std::runtime_error {
 class OutputError : public std::runtime_error {
  public:
   OutputError(const std::string& file, const std::string& cause)
-      : std::runtime_error(file + ": " + cause), file_(file) {}
+      : std::runtime_error(printable(file) + ": " + printable(cause)), file_(file) {}
   const std::string& file() const { return file_; }
 
  private:
