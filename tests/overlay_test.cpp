@@ -367,3 +367,32 @@ TEST(OverlayImage, backgroundIsTheGivenColour) {
   EXPECT_EQ(shot.at(0, 0), glm::ivec3(51, 102, 153));
   EXPECT_EQ(shot.at(shot.w - 1, shot.h - 1), glm::ivec3(51, 102, 153));
 }
+
+TEST(OverlayImage, nonManifoldEdgeOfAFin) {
+  // Two quads in z = 0 and a third standing on their shared edge x = 0: that edge (three
+  // faces) is drawn, seen from the front as a vertical line, and nothing else is.
+  const std::vector<std::array<double, 3>> p = {{-1, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-1, 1, 0},
+                                                {1, -1, 0},  {1, 1, 0},  {0, -1, 1}, {0, 1, 1}};
+  const LoadedMesh mesh =
+      mesh_from_polygons(p, {{0, 1, 2, 3}, {1, 4, 5, 2}, {1, 6, 7, 2}}, "fin");
+  const MeshTopology topo = mesh_topology(mesh);
+  ASSERT_EQ(topo.non_manifold_edges.size(), 1u);
+  EXPECT_EQ(topo.non_manifold_edges[0], (MeshTopology::Edge{1, 2}));
+  const Scene s = scene();
+  OverlayFlags f;
+  f.non_manifold = true;
+  const Shot shot = shoot(mesh, s, &f);
+  const contract::Camera cam = contract::camera(s, test::points_of(mesh.mesh));
+  const glm::dvec2 a = contract::project(cam, s.width, s.height, {0, -1, 0}),
+                   b = contract::project(cam, s.width, s.height, {0, 1, 0});
+  auto orange = [](glm::ivec3 c) { return c.r > 200 && c.g > 80 && c.g < 150 && c.b < 50; };
+  int n = 0;
+  for (int y = 0; y < shot.h; ++y)
+    for (int x = 0; x < shot.w; ++x)
+      if (orange(shot.at(x, y))) {
+        ++n;
+        EXPECT_LE(segment_distance({x + 0.5, y + 0.5}, a, b), 2.5) << x << "," << y;
+      }
+  EXPECT_GT(n, int(0.8 * glm::length(b - a)));
+  save_on_failure(shot, "overlay-non-manifold");
+}
