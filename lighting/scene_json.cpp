@@ -476,7 +476,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
 }
 
 Scene read_scene_file(const std::string& path) {
-  return parse_scene(read_file_bytes(path), path);
+  return parse_scene(read_file_bytes(path, kMaxSceneBytes), path);
 }
 
 namespace {

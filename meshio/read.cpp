@@ -4,9 +4,14 @@
 
 #include "meshio/read.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cstdio>
+#include <cstdint>
 #include <cstring>
 
 #include "meshio/builder.hpp"
@@ -39,22 +44,111 @@ const char* mesh_extensions() {
   return ".obj .off .ply .stl .om .vtp .vtk";
 }
 
-std::string read_file_bytes(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes;
-  char buf[1 << 16];
-  std::size_t n;
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    long size = std::ftell(f);
-    if (size > 0) bytes.reserve(std::size_t(size));
-    std::rewind(f);
+namespace {
+
+[[noreturn]] void not_a_regular_file(const std::string& path, mode_t mode) {
+  if (S_ISDIR(mode)) throw InputError(path, "", "is a directory");
+  const char* kind = S_ISFIFO(mode)   ? "a FIFO"
+                     : S_ISCHR(mode)  ? "a character device"
+                     : S_ISBLK(mode)  ? "a block device"
+                     : S_ISSOCK(mode) ? "a socket"
+                                      : "of an unknown type";
+  throw InputError(path, "", std::string("is not a regular file (") + kind + ")");
+}
+
+// "16 MiB", "2 GiB", or a number of bytes.
+std::string size_text(std::size_t n) {
+  if (n >= (std::size_t(1) << 30) && n % (std::size_t(1) << 30) == 0)
+    return std::to_string(n >> 30) + " GiB";
+  if (n >= (std::size_t(1) << 20) && n % (std::size_t(1) << 20) == 0)
+    return std::to_string(n >> 20) + " MiB";
+  return std::to_string(n) + " bytes";
+}
+
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(int fd) : fd_(fd) {}
+  ~FileDescriptor() {
+    if (fd_ >= 0) ::close(fd_);
   }
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, n);
-  const bool failed = std::ferror(f);
-  const int err = errno;
-  std::fclose(f);
-  if (failed) throw InputError(path, "", std::string("cannot read: ") + std::strerror(err));
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  int get() const { return fd_; }
+  int release() {
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
+
+ private:
+  int fd_;
+};
+
+// `path` opened for reading, known to be a regular file; its fstat in `st`.
+int open_regular_file(const std::string& path, struct stat& st) {
+  // O_NONBLOCK: opening a FIFO would otherwise wait for a writer (forever); O_NOCTTY: a
+  // terminal does not become ours.
+  int fd;
+  do {
+    fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  } while (fd < 0 && errno == EINTR);
+  if (fd < 0) {
+    const int err = errno;
+    // A socket cannot be opened at all (ENXIO): say what it is rather than "No such device".
+    struct stat what;
+    if (::stat(path.c_str(), &what) == 0 && !S_ISREG(what.st_mode))
+      not_a_regular_file(path, what.st_mode);
+    throw InputError(path, "", std::string("cannot open: ") + std::strerror(err));
+  }
+  FileDescriptor guard(fd);
+  if (::fstat(fd, &st) != 0)
+    throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
+  // What was opened decides, whatever the path names now.
+  if (!S_ISREG(st.st_mode)) not_a_regular_file(path, st.st_mode);
+  // Reading a regular file never waits; the flag is cleared all the same, as it was only
+  // meant for the open.
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) < 0)
+    throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
+  return guard.release();
+}
+
+}  // namespace
+
+void require_regular_file(const std::string& path) {
+  struct stat st;
+  FileDescriptor fd(open_regular_file(path, st));
+}
+
+std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {
+  struct stat st;
+  FileDescriptor fd(open_regular_file(path, st));
+  auto too_large = [&](const std::string& how_much) {
+    throw InputError(path, "",
+                     how_much + " more than the " + size_text(max_bytes) +
+                         " meshlit reads for this kind of file");
+  };
+  const std::size_t size = st.st_size > 0 ? std::size_t(st.st_size) : 0;
+  if (size > max_bytes) too_large("is " + std::to_string(size) + " bytes,");
+  // Room for one byte more than the file should have, so that a file that holds more (one
+  // that grows, or /proc's, whose size is 0) is seen: reads stop at max_bytes + 1 bytes.
+  const std::size_t stop = max_bytes < SIZE_MAX ? max_bytes + 1 : max_bytes;
+  std::string bytes(std::min(stop, size > 0 ? size + 1 : std::size_t(1) << 16), '\0');
+  std::size_t n = 0;
+  for (;;) {
+    if (n == bytes.size()) {
+      if (n >= stop) too_large("holds");
+      bytes.resize(std::min(stop, std::max(2 * n, std::size_t(1) << 16)));
+    }
+    const ssize_t got = ::read(fd.get(), &bytes[n], bytes.size() - n);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
+    }
+    if (got == 0) break;
+    n += std::size_t(got);
+  }
+  bytes.resize(n);
   return bytes;
 }
 
@@ -85,6 +179,7 @@ LoadedMesh read_mesh_file(const std::string& path) {
   LoadedMesh out;
   out.path = path;
   if (ext == "om") {
+    require_regular_file(path);  // OpenMesh opens it again itself
     out.format = "om";
     detail::read_om(path, out);
     return out;
@@ -96,6 +191,7 @@ LoadedMesh read_mesh_file(const std::string& path) {
         (ext.empty() ? std::string("no file extension") : "unknown mesh format '." + ext + "'") +
             " (expected one of " + mesh_extensions() + ")");
   if (ours) return read_mesh_bytes(read_file_bytes(path), ext, path);
+  require_regular_file(path);  // VTK opens it again itself
   MeshBuilder b(out, path);
   OmerrCapture quiet;  // OpenMesh prints a line for every face it refuses; the report says it
   out.format = ext;

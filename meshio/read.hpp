@@ -19,6 +19,7 @@
 // a face index out of range, or no face left to show.
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,21 @@ LoadedMesh mesh_from_polygons(const std::vector<std::array<double, 3>>& points,
 // The part of `path` after the last dot of its file name, lowercased ("" if none).
 std::string lowercase_extension(const std::string& path);
 
-// The whole file as bytes; InputError if it cannot be opened or read.
-std::string read_file_bytes(const std::string& path);
+// The most read_file_bytes reads from one file unless told otherwise: 2 GiB, far beyond any
+// mesh meshlit is meant for (the builder also refuses a mesh the memory available cannot hold).
+constexpr std::size_t kMaxInputFileBytes = std::size_t(2) << 30;
+
+// The whole of a file as bytes, at most `max_bytes` of them. Every input file (meshes, scenes,
+// MTL) comes in here. The file is opened (O_NONBLOCK: opening a FIFO does not wait for a
+// writer), then fstat decides: only a regular file is read (a symbolic link to one is
+// followed). InputError, naming the file, when it cannot be opened or read, "is a directory",
+// "is not a regular file (a FIFO)" (a character device, a block device, a socket), or when it
+// holds more than max_bytes: the limit bounds what is read, as it is read (a file that grows,
+// or whose size fstat does not know, stops there too).
+std::string read_file_bytes(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
+
+// InputError, as read_file_bytes gives it, unless `path` opens as a regular file: for the
+// readers that open the file themselves (OpenMesh's .om, VTK's .vtp and .vtk).
+void require_regular_file(const std::string& path);
 
 }  // namespace meshlit

@@ -34,3 +34,10 @@ row "tests/data/does_not_exist.obj" "$info" tests/data/does_not_exist.obj
 row "(no mesh)" "$shot" -o /tmp/meshlit-catalogue.png
 row "(8 samples)" "$shot" data/meshes/cube.obj --samples 8 -o /tmp/meshlit-catalogue.png
 row "(bad size)" "$shot" data/meshes/cube.obj --size 0x10 -o /tmp/meshlit-catalogue.png
+# Paths that are no regular file (git holds none): made here in a fresh folder, named from it.
+special=$(mktemp -d)
+abs_info=$(cd "$(dirname "$info")" && pwd)/$(basename "$info")
+mkdir "$special/folder.obj" && mkfifo "$special/fifo.obj"
+(cd "$special" && row "(a FIFO)" "$abs_info" fifo.obj && row "(a directory)" "$abs_info" folder.obj)
+rm -rf "$special"
+row "(a device)" "$shot" data/meshes/cube.obj --scene /dev/zero -o /tmp/meshlit-catalogue.png

@@ -330,3 +330,23 @@ set_tests_properties(info_vtkChecked_okLayouts PROPERTIES LABELS cli)
 # The image memory estimate is not below meshlit-shot's measured peak (docs/reliability.md).
 add_test(NAME shot_imageMemoryEstimateCoversThePeak COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/image_memory_test.py ${shot} ${cube})
 set_tests_properties(shot_imageMemoryEstimateCoversThePeak PROPERTIES LABELS "cli;osmesa" TIMEOUT 120)
+
+# Inputs that are not regular files (issue 10): exit 3 and one line naming the file and what it
+# is, never a hang (opening a FIFO used to wait for a writer forever: the TIMEOUT is that check).
+# Each runs in its own folder of the build dir, where it makes its FIFOs and links.
+function(input_test name labels script)
+  set(dir ${out}/inputs/${name})
+  add_test(NAME ${name} COMMAND sh -c "rm -rf ${dir} && mkdir -p ${dir} && cd ${dir} && ${script}")
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 20)
+endfunction()
+input_test(in_infoFifoEveryFormat cli "for e in obj off ply stl om vtp vtk; do mkfifo f.$e && ${expect} 3 \"f.$e: is not a regular file (a FIFO)\" ${info} f.$e || exit 1; done")
+input_test(in_infoDirectory cli "mkdir d.obj d.om d.vtp && for d in d.obj d.om d.vtp; do ${expect} 3 \"$d: is a directory\" ${info} $d || exit 1; done")
+input_test(in_infoDevZeroThroughALink cli "ln -s /dev/zero z.stl && ${expect} 3 'z.stl: is not a regular file (a character device)' ${info} z.stl")
+input_test(in_infoLinkToAFileIsFollowed cli "ln -s ${cube} c.obj && ${expect} 0 '' ${info} c.obj")
+input_test(in_shotSceneFifo "cli;osmesa" "mkfifo s.json && ${expect} 3 's.json: is not a regular file (a FIFO)' ${shot} ${cube} --scene s.json -o x.png && ! test -e x.png")
+input_test(in_shotSceneDevZero "cli;osmesa" "${expect} 3 '/dev/zero: is not a regular file (a character device)' ${shot} ${cube} --scene /dev/zero -o x.png")
+input_test(in_shotSceneDirectory "cli;osmesa" "mkdir s.json && ${expect} 3 's.json: is a directory' ${shot} ${cube} --scene s.json -o x.png")
+input_test(in_shotMtlFifo "cli;osmesa" "printf 'mtllib m.mtl\\nv 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n' > t.obj && mkfifo m.mtl && ${expect} 3 'm.mtl: is not a regular file (a FIFO)' ${shot} t.obj -o x.png")
+input_test(in_shotSceneOver16MiB "cli;osmesa" "head -c 17825792 /dev/zero | tr '\\0' ' ' > big.json && ${expect} 3 'big.json: is 17825792 bytes, more than the 16 MiB meshlit reads for this kind of file' ${shot} ${cube} --scene big.json -o x.png")
+input_test(in_appFifo app "mkfifo f.obj && xvfb-run -a -s '-screen 0 1280x1024x24' ${expect} 3 'f.obj: is not a regular file (a FIFO)' $<TARGET_FILE:meshlit> --screenshot x.png f.obj")
+set_tests_properties(in_appFifo PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}" TIMEOUT 60)

@@ -14,6 +14,9 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>  // before any mesh type, as OpenMesh asks
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -843,6 +846,136 @@ INSTANTIATE_TEST_SUITE_P(Files, BadInput, ::testing::ValuesIn(kBad),
                          [](const ::testing::TestParamInfo<BadCase>& info) {
                            return std::string(info.param.name);
                          });
+
+// ---------------------------------------------------------------- what a path names
+
+// A path that names something else than a regular file, made in a ScratchDir by `make`.
+struct SpecialFileCase {
+  const char* name;
+  const char* file;                                    // its name in the ScratchDir
+  void (*make)(const std::string& path);               // makes it
+  const char* cause;                                   // InputError::cause(), exactly
+};
+void PrintTo(const SpecialFileCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
+void make_fifo(const std::string& path) {
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
+}
+void make_directory(const std::string& path) {
+  fs::create_directory(path);
+}
+void make_link_to_dev_zero(const std::string& path) {
+  fs::create_symlink("/dev/zero", path);
+}
+void make_dangling_link(const std::string& path) {
+  fs::create_symlink(path + ".nowhere", path);
+}
+void make_socket(const std::string& path) {
+  const int s = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  ASSERT_GE(s, 0) << std::strerror(errno);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  ASSERT_LT(path.size(), sizeof a.sun_path) << "a socket's path must be short";
+  std::memcpy(a.sun_path, path.c_str(), path.size() + 1);
+  EXPECT_EQ(::bind(s, reinterpret_cast<const sockaddr*>(&a), sizeof a), 0) << std::strerror(errno);
+  ::close(s);  // the socket file stays
+}
+
+// A FIFO was opened and read like a file: opening it waits for a writer, forever. A
+// directory on ext4 was "read" (ftell says 2^63 - 1) into basic_string::_M_create.
+const SpecialFileCase kSpecialFiles[] = {
+    {"fifoObj", "f.obj", make_fifo, "is not a regular file (a FIFO)"},
+    {"fifoPly", "f.ply", make_fifo, "is not a regular file (a FIFO)"},
+    {"fifoOm", "f.om", make_fifo, "is not a regular file (a FIFO)"},
+    {"fifoVtp", "f.vtp", make_fifo, "is not a regular file (a FIFO)"},
+    {"fifoVtk", "f.vtk", make_fifo, "is not a regular file (a FIFO)"},
+    {"directoryObj", "d.obj", make_directory, "is a directory"},
+    {"directoryOm", "d.om", make_directory, "is a directory"},
+    {"directoryVtp", "d.vtp", make_directory, "is a directory"},
+    {"devZeroThroughALink", "z.stl", make_link_to_dev_zero,
+     "is not a regular file (a character device)"},
+    {"socket", "s.off", make_socket, "is not a regular file (a socket)"},
+    {"danglingLink", "l.obj", make_dangling_link, "cannot open: No such file or directory"},
+};
+
+class SpecialFile : public ::testing::TestWithParam<SpecialFileCase> {};
+
+TEST_P(SpecialFile, isAnInputErrorNamingItNeverAHang) {
+  const SpecialFileCase& c = GetParam();
+  ScratchDir dir;
+  const std::string path = dir.file(c.file);
+  c.make(path);
+  ASSERT_FALSE(HasFatalFailure());
+  ::alarm(20);  // a hang ends the test process (SIGALRM) instead of waiting for ctest
+  const std::optional<InputError> e = read_error(path);
+  ::alarm(0);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->file(), path);
+  EXPECT_EQ(e->place(), "") << e->what();
+  EXPECT_EQ(e->cause(), c.cause) << e->what();
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, SpecialFile, ::testing::ValuesIn(kSpecialFiles),
+                         [](const ::testing::TestParamInfo<SpecialFileCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(FileLinks, aLinkToARegularFileIsFollowed) {
+  ScratchDir dir;
+  const std::string link = dir.file("cube.obj");
+  fs::create_symlink(data("ok_cube.obj"), link);
+  const LoadedMesh m = meshlit::read_mesh_file(link);
+  EXPECT_EQ(m.mesh.n_faces(), 6u);
+  EXPECT_EQ(m.path, link);
+}
+
+// read_file_bytes' limit bounds what it reads: a file at the limit is read, one byte more is
+// refused, by its size when fstat knows it and while reading when it does not.
+TEST(ReadFileBytes, aFileAtTheLimitIsReadOneByteMoreIsNot) {
+  ScratchDir dir;
+  const std::string path = dir.file("hundred.obj");
+  write_text(path, std::string(100, 'x'));
+  EXPECT_EQ(meshlit::read_file_bytes(path, 100), std::string(100, 'x'));
+  try {
+    (void)meshlit::read_file_bytes(path, 99);
+    ADD_FAILURE() << "read past the limit";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.cause(), "is 100 bytes, more than the 99 bytes meshlit reads for this kind of file");
+  }
+}
+
+// /proc's files are regular, of size 0 to fstat, and hold more than that: the loop reads
+// until the end (not the size fstat gave), and the limit stops it as it reads.
+TEST(ReadFileBytes, theLimitHoldsWhileReadingAFileOfUnknownSize) {
+  const std::string path = "/proc/self/status";
+  struct stat st;
+  ASSERT_EQ(::stat(path.c_str(), &st), 0);
+  ASSERT_EQ(st.st_size, 0) << "this test needs a file whose size fstat does not know";
+  const std::string all = meshlit::read_file_bytes(path);
+  EXPECT_NE(all.find("Name:"), std::string::npos) << "read whole, though its size is 0";
+  try {
+    (void)meshlit::read_file_bytes(path, 64);
+    ADD_FAILURE() << "read past the limit";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.cause(), "holds more than the 64 bytes meshlit reads for this kind of file");
+  }
+}
+
+TEST(ReadFileBytes, limitsAreSaidInMiBAndGiB) {
+  ScratchDir dir;
+  const std::string path = dir.file("big.json");
+  write_text(path, std::string((std::size_t(1) << 20) + 1, ' '));
+  try {
+    (void)meshlit::read_file_bytes(path, std::size_t(1) << 20);
+    ADD_FAILURE() << "read past the limit";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.cause(), "is 1048577 bytes, more than the 1 MiB meshlit reads for this kind of file");
+  }
+  EXPECT_EQ(meshlit::kMaxInputFileBytes, std::size_t(2) << 30) << "docs/reliability.md says 2 GiB";
+}
 
 // ---------------------------------------------------------------- recoverable faces
 
