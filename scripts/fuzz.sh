@@ -20,6 +20,8 @@ for target in obj off ply stl scene om vtk vtp; do
     printf 'newmtl a\nKa 0.1 0.2 0.3\nKd 1 0 0\nKs 1 1 1\nNs 50\nd 0.5\n' > "$seeds/a.mtl"
   else
     cp data/meshes/*."$target" tests/data/*."$target" "$seeds"/ 2>/dev/null || true
+    # PLY: the cube with its elements in every order, in every format (tests/fuzz/ply_seeds.py).
+    if [ "$target" = ply ]; then python3 tests/fuzz/ply_seeds.py "$seeds"; fi
   fi
   echo "fuzz_$target: $(ls "$seeds" | wc -l) seeds, ${seconds}s"
   # VTK 9.1's XML and legacy readers leak on some of their own error paths (an array iterator in
