@@ -115,11 +115,6 @@ int open_regular_file(const std::string& path, struct stat& st) {
 
 }  // namespace
 
-void require_regular_file(const std::string& path) {
-  struct stat st;
-  FileDescriptor fd(open_regular_file(path, st));
-}
-
 std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {
   struct stat st;
   FileDescriptor fd(open_regular_file(path, st));
@@ -179,7 +174,6 @@ LoadedMesh read_mesh_file(const std::string& path) {
   LoadedMesh out;
   out.path = path;
   if (ext == "om") {
-    require_regular_file(path);  // OpenMesh opens it again itself
     out.format = "om";
     detail::read_om(path, out);
     return out;
@@ -191,7 +185,6 @@ LoadedMesh read_mesh_file(const std::string& path) {
         (ext.empty() ? std::string("no file extension") : "unknown mesh format '." + ext + "'") +
             " (expected one of " + mesh_extensions() + ")");
   if (ours) return read_mesh_bytes(read_file_bytes(path), ext, path);
-  require_regular_file(path);  // VTK opens it again itself
   MeshBuilder b(out, path);
   OmerrCapture quiet;  // OpenMesh prints a line for every face it refuses; the report says it
   out.format = ext;

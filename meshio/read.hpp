@@ -58,8 +58,4 @@ constexpr std::size_t kMaxInputFileBytes = std::size_t(2) << 30;
 // or whose size fstat does not know, stops there too).
 std::string read_file_bytes(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
 
-// InputError, as read_file_bytes gives it, unless `path` opens as a regular file: for the
-// readers that open the file themselves (OpenMesh's .om, VTK's .vtp and .vtk).
-void require_regular_file(const std::string& path);
-
 }  // namespace meshlit
