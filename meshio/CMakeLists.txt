@@ -8,8 +8,8 @@ add_library(meshlit_meshio
   info.cpp
   normal_error.cpp
   normals.cpp
-  orient.cpp
   om_format.cpp
+  orient.cpp
   read.cpp
   read_obj.cpp
   read_off.cpp
