@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
           "The scene format: docs/scene-format.md.\n"
           "Keys: r reset camera, w wireframe, s surface; mouse: trackball camera. Help > Keys "
           "lists them.\n"
-          "Exit codes: 0 ok, 2 usage, 3 bad input, 4 rendering failed.\n");
+          "Exit codes: 0 ok, 2 usage, 3 bad input, 4 rendering failed, 1 the screenshot cannot be\n"
+          "written.\n");
       return meshlit::kExitOk;
     } else if (a == "--screenshot" && i + 1 < argc) {
       screenshot = argv[++i];

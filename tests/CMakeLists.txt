@@ -328,8 +328,11 @@ endforeach()
 add_test(NAME info_vtkChecked_okLayouts COMMAND sh -c "for f in ok_cube_binary.vtk ok_quad_v5_metadata.vtk ok_cube_binary.vtp ok_cube_appended.vtp; do $<TARGET_FILE:meshlit-info> ${td}/$f >/dev/null || exit 1; done")
 set_tests_properties(info_vtkChecked_okLayouts PROPERTIES LABELS cli)
 # The image memory estimate is not below meshlit-shot's measured peak (docs/reliability.md).
-add_test(NAME shot_imageMemoryEstimateCoversThePeak COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/image_memory_test.py ${shot} ${cube})
-set_tests_properties(shot_imageMemoryEstimateCoversThePeak PROPERTIES LABELS "cli;osmesa" TIMEOUT 120)
+# Not in the sanitizer build: ASan's redzones and quarantine are its memory, not meshlit's.
+if(NOT MESHLIT_SANITIZE)
+  add_test(NAME shot_imageMemoryEstimateCoversThePeak COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/image_memory_test.py ${shot} ${cube})
+  set_tests_properties(shot_imageMemoryEstimateCoversThePeak PROPERTIES LABELS "cli;osmesa" TIMEOUT 120)
+endif()
 
 # Inputs that are not regular files (issue 10): exit 3 and one line naming the file and what it
 # is, never a hang (opening a FIFO used to wait for a writer forever: the TIMEOUT is that check).

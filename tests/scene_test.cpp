@@ -278,7 +278,8 @@ TEST(SceneRead, bytesAfterANulAreAnError) {
 }
 
 TEST(SceneRead, aPngGivenAsASceneSaysSo) {
-  const std::string png("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x40[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[", 60);
+  static const char kPng[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x40[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[";
+  const std::string png(kPng, sizeof kPng - 1);  // the NULs inside are part of it
   try {
     parse(png);
     FAIL() << "accepted";
