@@ -47,6 +47,19 @@ Bounds transformed_bounds(const Bounds& b, const glm::dmat4& m) {
   return out;
 }
 
+CameraPose close_up(const CameraPose& now, const Bounds& box, double min_radius, int width,
+                    int height) {
+  CameraPose out = now;
+  out.focal_point = (box.lo + box.hi) * 0.5;
+  const double radius = std::max(glm::length(box.hi - box.lo), min_radius);  // 2·r = diagonal
+  double theta = glm::radians(now.view_angle_degrees);
+  if (height > width) theta = 2 * std::atan(std::tan(theta / 2) * width / height);
+  glm::dvec3 back = now.position - now.focal_point;
+  back = glm::length(back) > 0 ? glm::normalize(back) : glm::dvec3(0, 0, 1);
+  out.position = out.focal_point + back * (radius / std::sin(theta / 2));
+  return out;
+}
+
 CameraPose resolve_camera(const Camera& camera, const Bounds& b, int width, int height,
                           const std::string& scene_file) {
   const std::string file = scene_file.empty() ? "command line" : scene_file;

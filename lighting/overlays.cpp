@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -128,7 +129,9 @@ struct Overlays::Impl {
     bool built = false;
   };
   Layer wire, vnormals, fnormals, lights, suspect, boundary, nm_edges, nm_vertices, flipped,
-      components;
+      components, highlight;
+  std::optional<FaultInstance> selected;
+  long selection_generation = 0;
 
   // Lines and points are drawn 2 units nearer the eye than coincident polygons, polygons over
   // the surface 1 unit (the lit surface's own offset is zero: its shader does not change).
@@ -193,12 +196,18 @@ Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
   m.nm_vertices.actor->GetProperty()->SetPointSize(7);
   m.setup(m.flipped, 0.0, 0.9, 1.0, true, false);
   m.setup(m.components, 1, 1, 1, true, true);
+  m.setup(m.highlight, 1.0, 0.0, 1.0, false, false);
+  m.highlight.actor->GetProperty()->SetLineWidth(5);
+  m.highlight.actor->GetProperty()->SetPointSize(12);
+  m.highlight.mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-4, -4);
+  m.highlight.mapper->SetRelativeCoincidentTopologyPointOffsetParameter(-4);
 }
 
 Overlays::~Overlays() {
   for (Impl::Layer* l : {&impl_->wire, &impl_->vnormals, &impl_->fnormals, &impl_->lights,
                          &impl_->suspect, &impl_->boundary, &impl_->nm_edges,
-                         &impl_->nm_vertices, &impl_->flipped, &impl_->components})
+                         &impl_->nm_vertices, &impl_->flipped, &impl_->components,
+                         &impl_->highlight})
     impl_->renderer->RemoveActor(l->actor);
 }
 
@@ -206,7 +215,16 @@ void Overlays::set_mesh(const LoadedMesh& mesh) {
   impl_->mesh = &mesh;
   impl_->table = face_table(mesh.mesh);
   impl_->topology.reset();
+  impl_->selected.reset();
   ++impl_->mesh_generation;
+}
+
+void Overlays::set_highlight(const FaultInstance* instance) {
+  if (instance)
+    impl_->selected = *instance;
+  else
+    impl_->selected.reset();
+  ++impl_->selection_generation;
 }
 
 std::size_t Overlays::suspect_face_count() const {
@@ -222,7 +240,8 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
   const bool have = m.mesh != nullptr;
   if (!have) {
     for (Impl::Layer* l : {&m.wire, &m.vnormals, &m.fnormals, &m.lights, &m.suspect,
-                           &m.boundary, &m.nm_edges, &m.nm_vertices, &m.flipped, &m.components})
+                           &m.boundary, &m.nm_edges, &m.nm_vertices, &m.flipped, &m.components,
+                           &m.highlight})
       l->actor->VisibilityOff();
     return;
   }
@@ -379,6 +398,30 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
       colour[face] = m.topo().face_component[face];
     }
     polygons(m.components.data, faces, &colour);
+  });
+
+  m.refresh(m.highlight, m.selected.has_value(), with({double(m.selection_generation)}), [&] {
+    const FaultInstance& sel = *m.selected;
+    Segs segs;
+    for (const auto& [u, w] : sel.edges) segs.push_back({file_point(u), file_point(w)});
+    if (sel.box) {
+      const Vec3d c[2] = {sel.lo, sel.hi};
+      auto corner = [&](int i) { return world(Vec3d(c[i & 1][0], c[(i >> 1) & 1][1], c[i >> 2][2])); };
+      for (int i = 0; i < 8; ++i)
+        for (int bit : {1, 2, 4})
+          if (!(i & bit)) segs.push_back({corner(i), corner(i | bit)});
+    }
+    lines(m.highlight.data, segs);
+    if (!sel.points.empty()) {
+      vtkNew<vtkCellArray> verts;
+      vtkPoints* pts = m.highlight.data->GetPoints();
+      for (std::uint32_t v : sel.points) {
+        const glm::dvec3 p = file_point(v);
+        const vtkIdType id = pts->InsertNextPoint(p.x, p.y, p.z);
+        verts->InsertNextCell(1, &id);
+      }
+      m.highlight.data->SetVerts(verts);
+    }
   });
 
   // Lights in world coordinates for the camera as it is now (camera lights follow it): the key

@@ -26,6 +26,7 @@
 #include <string>
 
 #include "lighting/scene.hpp"
+#include "meshio/diagnostics.hpp"
 #include "meshio/mesh.hpp"
 
 class vtkRenderer;
@@ -62,6 +63,10 @@ class Overlays {
   // Shows what the flags ask for over the scene and camera as they are now, rebuilding only
   // the layers whose input changed.
   void update(const SceneView& view, const OverlayFlags& flags);
+  // The Diagnostics panel's selection (meshio/diagnostics.hpp), drawn in magenta over every
+  // other layer: its edges as thick lines, its points as large dots, its box where it has
+  // one; nullptr shows none. Copied; shown from the next update.
+  void set_highlight(const FaultInstance* instance);
   std::size_t suspect_face_count() const;
   // Layers built so far (each build of one layer counts one): for tests.
   int rebuilds() const;

@@ -3,6 +3,7 @@
 add_library(meshlit_meshio
   atomic_file.cpp
   builder.cpp
+  diagnostics.cpp
   errors.cpp
   generators.cpp
   info.cpp

@@ -266,14 +266,15 @@ MeshTopology mesh_topology(const LoadedMesh& lm) {
   struct Side {
     std::uint64_t key;
     std::uint32_t low, high;  // this face's corners at the lower and higher vertex
+    bool forward;             // the face runs from the lower vertex to the higher
   };
   std::vector<Side> sides(nc);
   for (std::size_t f = 0; f < nf; ++f) {
     const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
     for (std::uint32_t c = b; c < e; ++c) {
       const std::uint32_t n = c + 1 == e ? b : c + 1, u = file_corner[c], w = file_corner[n];
-      sides[c] = u < w ? Side{(std::uint64_t(u) << 32) | w, c, n}
-                       : Side{(std::uint64_t(w) << 32) | u, n, c};
+      sides[c] = u < w ? Side{(std::uint64_t(u) << 32) | w, c, n, true}
+                       : Side{(std::uint64_t(w) << 32) | u, n, c, false};
     }
   }
   std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) { return a.key < b.key; });
@@ -303,6 +304,7 @@ MeshTopology mesh_topology(const LoadedMesh& lm) {
       boundary_sides.push_back(std::uint32_t(i));
     }
     if (j - i > 2) out.non_manifold_edges.push_back(edge);
+    if (j - i == 2 && sides[i].forward == sides[i + 1].forward) out.flipped_edges.push_back(edge);
     i = j;
   }
   // Non-manifold vertices: corners at one file vertex in more than one fan.

@@ -88,6 +88,7 @@ struct MeshTopology {
   std::vector<std::uint32_t> boundary_loop;              // per boundary edge, from 0
   std::size_t boundary_loops = 0;
   std::vector<Edge> non_manifold_edges;                  // three faces or more
+  std::vector<Edge> flipped_edges;  // two faces running the same way (MeshInfo::flipped_edges)
   std::vector<std::uint32_t> non_manifold_vertices;      // more than one fan
   // Mesh faces whose winding disagrees with their component's: those --orient would reverse
   // (orient.hpp: closed components outward, open ones by the larger area).

@@ -3,8 +3,10 @@
 // (meshio/orient.hpp). Every expected value is worked out by hand or computed here in long
 // double from the file's own numbers, never with meshlit's helpers.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -12,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "meshio/diagnostics.hpp"
 #include "meshio/generators.hpp"
 #include "meshio/info.hpp"
 #include "meshio/orient.hpp"
@@ -466,3 +469,103 @@ TEST(Orient, moebiusStripIsReported) {
 }
 
 }  // namespace
+
+// The Diagnostics panel's rows (meshio/diagnostics.hpp): each count is meshlit-info's figure
+// and lists that many instances, each where the fault is.
+namespace {
+const meshlit::Diagnostic& row(const std::vector<meshlit::Diagnostic>& d, const std::string& kind) {
+  for (const meshlit::Diagnostic& r : d)
+    if (r.kind == kind) return r;
+  ADD_FAILURE() << "no row " << kind;
+  static const meshlit::Diagnostic none;
+  return none;
+}
+}  // namespace
+
+TEST(Diagnostics, gridHolesAreLoopsFramedWhereTheyAre) {
+  Points p;
+  Faces f;
+  const int n = 7;
+  add_grid(p, f, n, {1 + n * 1, 4 + n * 5});  // cells (1, 1) and (4, 5)
+  const auto d = meshlit::diagnose(meshlit::mesh_from_polygons(p, f, "test"));
+  const meshlit::Diagnostic& loops = row(d, "boundary loops");
+  ASSERT_EQ(loops.count, 3u);
+  ASSERT_EQ(loops.instances.size(), 3u);
+  std::vector<std::size_t> edges;
+  int holes_found = 0;
+  for (const meshlit::FaultInstance& i : loops.instances) {
+    edges.push_back(i.edges.size());
+    // Each loop's box is where the grid says: the unit cells left out, the whole grid.
+    if (i.edges.size() == 4) {
+      EXPECT_TRUE(i.lo == meshlit::Vec3d(1, 1, 0) || i.lo == meshlit::Vec3d(4, 5, 0)) << i.label;
+      EXPECT_EQ(i.hi - i.lo, meshlit::Vec3d(1, 1, 0)) << i.label;
+      ++holes_found;
+    } else {
+      EXPECT_EQ(i.lo, meshlit::Vec3d(0, 0, 0));
+      EXPECT_EQ(i.hi, meshlit::Vec3d(n, n, 0));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  EXPECT_EQ(edges, (std::vector<std::size_t>{4, 4, std::size_t(4 * n)}));
+  EXPECT_EQ(holes_found, 2);
+  EXPECT_EQ(row(d, "non-manifold edges").count, 0u);
+  EXPECT_EQ(row(d, "components").count, 1u);
+  EXPECT_TRUE(row(d, "components").instances[0].box);
+}
+
+TEST(Diagnostics, finEdgeAndFlippedEdgesNameTheFilesVertices) {
+  // Three triangles on the edge of vertices 0 and 1 (file indices): one non-manifold edge.
+  const Points p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+  const Faces f = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  auto d = meshlit::diagnose(meshlit::mesh_from_polygons(p, f, "fin"));
+  const meshlit::Diagnostic& nm = row(d, "non-manifold edges");
+  ASSERT_EQ(nm.instances.size(), 1u);
+  EXPECT_EQ(nm.instances[0].label, "edge 0-1");
+  EXPECT_EQ(nm.instances[0].edges,
+            (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 1}}));
+  EXPECT_EQ(nm.instances[0].lo, meshlit::Vec3d(0, 0, 0));
+  EXPECT_EQ(nm.instances[0].hi, meshlit::Vec3d(1, 0, 0));
+  d = meshlit::diagnose(meshlit::read_mesh_file(data("fix_cube_inconsistent_winding.obj")));
+  EXPECT_EQ(row(d, "flipped edges").count, 6u);
+  ASSERT_EQ(row(d, "flipped edges").instances.size(), 6u);
+  // The two reversed faces (+z: 5 7 8 6, +x: 2 6 8 4, 1-based) meet the others at 6 edges:
+  // each flipped edge has an end on one of those faces' corners.
+  for (const auto& i : row(d, "flipped edges").instances) {
+    const auto [a, b] = i.edges[0];
+    auto on_plus_z = [](std::uint32_t v) { return v >= 4; };
+    auto on_plus_x = [](std::uint32_t v) { return v % 2 == 1; };
+    EXPECT_TRUE((on_plus_z(a) && on_plus_z(b)) || (on_plus_x(a) && on_plus_x(b))) << i.label;
+  }
+}
+
+// Over every test and sample mesh: a row lists as many instances as it counts, and the
+// loops' edges add up to meshlit-info's boundary edges.
+TEST(Diagnostics, everyRowListsWhatItCounts) {
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (const std::string& dir : {std::string(MESHLIT_TEST_DATA),
+                                 std::string(MESHLIT_SAMPLE_DATA) + "/meshes"})
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("bad_", 0) == 0 || e.path().extension() == ".json" ||
+          e.path().extension() == ".mtl" || !e.is_regular_file())
+        continue;
+      LoadedMesh m;
+      try {
+        m = meshlit::read_mesh_file(e.path().string());
+      } catch (const std::exception&) {
+        continue;  // not a mesh this test is about
+      }
+      ++files;
+      const MeshInfo info = meshlit::mesh_info(m);
+      const auto d = meshlit::diagnose(m);
+      for (const meshlit::Diagnostic& r : d)
+        EXPECT_EQ(r.instances.size(), std::min(r.count, meshlit::Diagnostic::kMaxInstances))
+            << name << ": " << r.kind;
+      std::size_t edges = 0;
+      for (const auto& i : row(d, "boundary loops").instances) edges += i.edges.size();
+      EXPECT_EQ(edges, info.boundary_edges) << name;
+      EXPECT_EQ(row(d, "isolated vertices").count, info.isolated_vertices) << name;
+    }
+  EXPECT_GT(files, 20);
+}
