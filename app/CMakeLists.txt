@@ -28,11 +28,16 @@ vtk_module_autoinit(TARGETS meshlit-shot MODULES VTK::RenderingOpenGL2)
 # OSMesa glue.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(VTK REQUIRED COMPONENTS GUISupportQt)
-add_executable(meshlit meshlit_app.cpp main_window.cpp main_window.hpp scene_panel.cpp scene_panel.hpp)
-set_target_properties(meshlit PROPERTIES AUTOMOC ON)
-target_link_libraries(meshlit PRIVATE meshlit::lighting meshlit::meshio Qt5::Widgets VTK::GUISupportQt
-  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersSources VTK::FiltersCore meshlit_warnings)
-target_include_directories(meshlit PRIVATE ${PROJECT_SOURCE_DIR})
+# The window and its panels, a library so that the app's Qt tests drive the very same code.
+add_library(meshlit_app_ui STATIC main_window.cpp main_window.hpp scene_panel.cpp scene_panel.hpp
+  diagnostics_panel.cpp diagnostics_panel.hpp)
+set_target_properties(meshlit_app_ui PROPERTIES AUTOMOC ON)
+target_link_libraries(meshlit_app_ui PUBLIC meshlit::lighting meshlit::meshio Qt5::Widgets VTK::GUISupportQt
+  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersSources VTK::FiltersCore
+  PRIVATE meshlit_warnings)
+target_include_directories(meshlit_app_ui PUBLIC ${PROJECT_SOURCE_DIR})
+add_executable(meshlit meshlit_app.cpp)
+target_link_libraries(meshlit PRIVATE meshlit_app_ui meshlit_warnings)
 vtk_module_autoinit(TARGETS meshlit MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
 
 # meshlit-study renders through OSMesa too (the same glue, exported), and draws its plots with

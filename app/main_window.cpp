@@ -1,5 +1,6 @@
 #include "app/main_window.hpp"
 
+#include "app/diagnostics_panel.hpp"
 #include "app/scene_panel.hpp"
 
 #include <chrono>
@@ -8,12 +9,14 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -28,14 +31,18 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QStatusBar>
+#include <QVBoxLayout>
 #include <functional>
 
 #include "lighting/mtl.hpp"
 #include "lighting/scene_json.hpp"
 #include "lighting/vtk_scene.hpp"
 #include "meshio/atomic_file.hpp"
+#include "meshio/diagnostics.hpp"
 #include "meshio/errors.hpp"
+#include "meshio/orient.hpp"
 #include "meshio/read.hpp"
 
 namespace meshlit {
@@ -56,6 +63,21 @@ class ProbeClick : public vtkCommand {
     AbortFlagOn();
   }
 };
+
+// Swallows the key events VTK's interactor style would act on.
+class BlockVtkKeys : public vtkCommand {
+ public:
+  static BlockVtkKeys* New() { return new BlockVtkKeys; }
+  void Execute(vtkObject*, unsigned long, void*) override { AbortFlagOn(); }
+};
+
+// The mouse's bindings, for Help > Keys (VTK's trackball camera style does them).
+const char* const kMouseHelp[][2] = {
+    {"left drag", "turn the camera (trackball)"},
+    {"middle drag, Shift+left drag", "pan"},
+    {"wheel, right drag", "zoom"},
+    {"Ctrl+left click", "probe the surface: the lighting terms, face, vertex and file line"},
+};
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -68,8 +90,18 @@ MainWindow::MainWindow(QWidget* parent)
   widget_->setRenderWindow(window);
   window->AddRenderer(view_->renderer());
   setCentralWidget(widget_);
+  {
+    // Over the empty view; transparent to the mouse, so a drop still reaches the window.
+    auto* layout = new QVBoxLayout(widget_);
+    empty_text_ = new QLabel("Open a mesh (Ctrl+O) or drop one here", widget_);
+    empty_text_->setAlignment(Qt::AlignCenter);
+    empty_text_->setAttribute(Qt::WA_TransparentForMouseEvents);
+    empty_text_->setStyleSheet("color: #c8c8c8; font-size: 16pt; background: transparent");
+    layout->addWidget(empty_text_);
+  }
   panel_ = new ScenePanel;
   auto* dock = new QDockWidget("Scene", this);
+  dock->setObjectName("scene");
   auto* scroll = new QScrollArea(dock);
   scroll->setWidget(panel_);
   scroll->setWidgetResizable(true);
@@ -88,10 +120,22 @@ MainWindow::MainWindow(QWidget* parent)
     }
     apply();
   });
+  connect(panel_, &ScenePanel::orient_toggled, this, [this](bool on) {
+    const std::string error = set_orient(on);
+    if (!error.empty()) QMessageBox::warning(this, "meshlit", QString::fromStdString(error));
+  });
+  diagnostics_ = new DiagnosticsPanel;
+  auto* diagnostics_dock = new QDockWidget("Diagnostics", this);
+  diagnostics_dock->setObjectName("diagnostics");
+  diagnostics_dock->setWidget(diagnostics_);
+  addDockWidget(Qt::RightDockWidgetArea, diagnostics_dock);
+  connect(diagnostics_, &DiagnosticsPanel::selected, this,
+          [this](const FaultInstance* i) { show_instance(i); });
   status_ = new QLabel(this);
   statusBar()->addWidget(status_);
   overlays_ = std::make_unique<Overlays>(view_->renderer());
   auto* probe_dock = new QDockWidget("Probe (Ctrl+click the surface)", this);
+  probe_dock->setObjectName("probe");
   probe_text_ = new QLabel(probe_dock);
   probe_text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   probe_text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -102,47 +146,51 @@ MainWindow::MainWindow(QWidget* parent)
   vtkNew<ProbeClick> click;
   click->window = this;
   widget_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, click, 1.0);
+  // VTK's own keys (3: red/blue stereo, w/s: its wireframe, e/q: quit, j/t, f, p, u, r...)
+  // are not meshlit's: every key the view gets goes through the table below instead.
+  vtkNew<BlockVtkKeys> block;
+  widget_->interactor()->AddObserver(vtkCommand::CharEvent, block, 1.0);
+  widget_->interactor()->AddObserver(vtkCommand::KeyPressEvent, block, 1.0);
 
   QMenu* file = menuBar()->addMenu("&File");
-  file->addAction("&Open mesh or scene...", this, [this] {
+  add_key(file, "File", "&Open mesh or scene...", QKeySequence("Ctrl+O"), [this] {
     const QString p = QFileDialog::getOpenFileName(
         this, "Open", QString(),
         "Meshes and scenes (*.obj *.off *.ply *.stl *.om *.vtp *.vtk *.json)");
     if (!p.isEmpty()) open_path(p.toStdString());
   });
-  file->addAction("&Save scene...", this, [this] {
+  add_key(file, "File", "&Save scene...", QKeySequence("Ctrl+S"), [this] {
     const QString p =
         QFileDialog::getSaveFileName(this, "Save scene", QString(), "Scenes (*.json)");
     std::string err;
     if (!p.isEmpty() && !save_scene(p.toStdString(), &err))
       QMessageBox::warning(this, "meshlit", QString::fromStdString(err));
   });
-  file->addAction("&Export screenshot...", this, [this] {
+  add_key(file, "File", "&Export screenshot...", QKeySequence("Ctrl+E"), [this] {
     const QString p =
         QFileDialog::getSaveFileName(this, "Export screenshot", QString(), "PNG (*.png)");
     if (!p.isEmpty()) save_screenshot(p.toStdString());
   });
-  file->addAction("&Quit", this, &QWidget::close);
-  QMenu* viewm = menuBar()->addMenu("&View");
-  auto toggle = [this, viewm](const char* name, const char* key, bool OverlayFlags::*flag) {
-    QAction* a = viewm->addAction(name);
-    a->setCheckable(true);
-    a->setShortcut(QKeySequence(key));
-    connect(a, &QAction::toggled, this, [this, flag](bool on) {
+  add_key(file, "File", "&Quit", QKeySequence("Ctrl+Q"), [this] { close(); });
+
+  QMenu* inspect = menuBar()->addMenu("&Inspect");
+  auto toggle = [this, inspect](const char* name, const char* key, bool OverlayFlags::*flag) {
+    add_key(inspect, "Inspect", name, QKeySequence(key), {}, true);
+    connect(keys_.back().action, &QAction::toggled, this, [this, flag](bool on) {
       flags_.*flag = on;
       render();
     });
   };
-  toggle("&Wireframe over the surface", "G", &OverlayFlags::wireframe);
+  toggle("&Wireframe: the polygons' own edges", "W", &OverlayFlags::wireframe);
   toggle("&Vertex normals", "N", &OverlayFlags::vertex_normals);
   toggle("&Face normals", "Shift+N", &OverlayFlags::face_normals);
   toggle("&Light markers", "L", &OverlayFlags::lights);
-  toggle("&Degenerate faces, Newell/cross over 5 degrees apart", "D", &OverlayFlags::suspect_faces);
+  toggle("&Suspects: degenerate faces, Newell/cross apart", "D", &OverlayFlags::suspect_faces);
   toggle("&Boundary edges, a colour per loop", "B", &OverlayFlags::boundary);
   toggle("&Non-manifold edges and vertices", "Shift+B", &OverlayFlags::non_manifold);
   toggle("F&lipped faces (winding against their neighbours')", "Shift+F", &OverlayFlags::flipped);
   toggle("&Components, a colour each", "Shift+C", &OverlayFlags::components);
-  viewm->addAction("Disagreement angle...", this, [this] {
+  inspect->addAction("Disagreement angle...", this, [this] {
     bool ok = false;
     const double a = QInputDialog::getDouble(
         this, "meshlit",
@@ -153,13 +201,23 @@ MainWindow::MainWindow(QWidget* parent)
       render();
     }
   });
-  viewm->addSeparator();
+  inspect->addSeparator();
+  add_key(inspect, "Inspect", "Next instance of the selected diagnostic", QKeySequence("."),
+          [this] { diagnostics_->next(); });
+  add_key(inspect, "Inspect", "Previous instance of the selected diagnostic", QKeySequence(","),
+          [this] { diagnostics_->previous(); });
+  add_key(inspect, "Inspect", "&Orient faces coherently (--orient)", QKeySequence("O"),
+          [this] { panel_->orient_box()->toggle(); });
+
+  QMenu* viewm = menuBar()->addMenu("&View");
+  add_key(viewm, "Camera", "&Reset the camera (frame the mesh)", QKeySequence("R"),
+          [this] { set_view(scene_.camera.view); });
   QMenu* standard = viewm->addMenu("&Standard view");
   for (int v = 0; v <= int(Camera::View::iso); ++v) {
     QString name = to_string(Camera::View(v));
     name[0] = name[0].toUpper();
-    QAction* a = standard->addAction(name, this, [this, v] { set_view(Camera::View(v)); });
-    a->setShortcut(QKeySequence(QString("Alt+%1").arg(v + 1)));
+    add_key(standard, "Camera", name, QKeySequence(QString("Alt+%1").arg(v + 1)),
+            [this, v] { set_view(Camera::View(v)); });
   }
   QMenu* upm = viewm->addMenu("&Up axis");
   const std::pair<const char*, glm::dvec3> axes[] = {{"+X", {1, 0, 0}}, {"-X", {-1, 0, 0}},
@@ -168,31 +226,48 @@ MainWindow::MainWindow(QWidget* parent)
   for (const auto& [name, axis] : axes)
     upm->addAction(name, this, [this, axis = axis] { set_up_axis(axis); });
   viewm->addSeparator();
-  auto key = [this, viewm](const char* name, const char* k, std::function<void()> f) {
-    QAction* a = viewm->addAction(name);
-    a->setShortcut(QKeySequence(k));
-    connect(a, &QAction::triggered, this, f);
-  };
-  key("Flat shading", "Ctrl+1", [this] { panel_->shading()->setCurrentIndex(int(Shading::flat)); });
-  key("Gouraud shading", "Ctrl+2",
-      [this] { panel_->shading()->setCurrentIndex(int(Shading::gouraud)); });
-  key("Phong shading", "Ctrl+3",
-      [this] { panel_->shading()->setCurrentIndex(int(Shading::phong)); });
-  key("Flip between two shading modes", "M", [this] { flip_shading(); });
-  key("Blinn / Phong highlight", "H", [this] {
+  add_key(viewm, "View", "&Anti-aliasing (4 samples)", QKeySequence("A"), {}, true);
+  connect(keys_.back().action, &QAction::toggled, this,
+          [this](bool on) { set_multisamples(on ? 4 : 0); });
+  viewm->addSeparator();
+  add_key(viewm, "Shading", "Flat shading", QKeySequence("Ctrl+1"),
+          [this] { panel_->shading()->setCurrentIndex(int(Shading::flat)); });
+  add_key(viewm, "Shading", "Gouraud shading", QKeySequence("Ctrl+2"),
+          [this] { panel_->shading()->setCurrentIndex(int(Shading::gouraud)); });
+  add_key(viewm, "Shading", "Phong shading", QKeySequence("Ctrl+3"),
+          [this] { panel_->shading()->setCurrentIndex(int(Shading::phong)); });
+  add_key(viewm, "Shading", "Flip between two shading modes", QKeySequence("M"),
+          [this] { flip_shading(); });
+  add_key(viewm, "Shading", "Blinn / Phong highlight", QKeySequence("H"), [this] {
     scene_.specular = scene_.specular == Highlight::blinn ? Highlight::phong : Highlight::blinn;
     panel_->refresh();
     apply();
   });
   QMenu* help = menuBar()->addMenu("&Help");
-  help->addAction("&Keys", this, [this] {
-    QMessageBox::information(
-        this, "meshlit keys",
-        "Mouse: left rotates (trackball), middle pans, wheel or right zooms.\n"
-        "r: reset the camera   w: wireframe   s: surface\n"
-        "The panel edits shading, highlight, two-sided lighting, the first light and "
-        "the shininess.");
-  });
+  add_key(help, "Help", "&Keys", QKeySequence(QKeySequence::HelpContents),
+          [this] { QMessageBox::information(this, "meshlit keys", keys_help()); });
+}
+
+void MainWindow::add_key(QMenu* menu, const QString& menu_name, const QString& text,
+                         const QKeySequence& key, const std::function<void()>& run,
+                         bool checkable) {
+  QAction* a = menu->addAction(text);
+  a->setShortcut(key);
+  a->setCheckable(checkable);
+  if (run) connect(a, &QAction::triggered, this, run);
+  keys_.push_back({menu_name, QString(text).remove('&'), key, a});
+}
+
+QString MainWindow::keys_help() const {
+  QString t = "Keys\n";
+  for (const KeyBinding& k : keys_)
+    t += QString("  %1\t%2: %3\n")
+             .arg(k.key.toString(QKeySequence::NativeText), -10)
+             .arg(k.menu)
+             .arg(k.text);
+  t += "Mouse\n";
+  for (const auto& [what, does] : kMouseHelp) t += QString("  %1\t%2\n").arg(what, -10).arg(does);
+  return t;
 }
 
 MainWindow::~MainWindow() = default;
@@ -210,6 +285,7 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
       mesh_path = (fs::path(dir) / scene.mesh).string();
     }
     auto mesh = std::make_unique<LoadedMesh>(read_mesh_file(mesh_path));
+    if (orient_) orient_mesh(*mesh);
     MaterialOverrides from_file;
     if (!mesh->material_library.empty()) {
       const std::string mtl = (fs::path(mesh_path).parent_path() / mesh->material_library).string();
@@ -225,9 +301,10 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
       view_->set_scene(scene, front, back, true);
     }
     mesh_ = std::move(mesh);
-    overlays_->set_mesh(*mesh_);
+    mesh_path_ = mesh_path;
     scene_ = scene;
     scene_dir_ = dir;
+    mesh_changed();
     panel_->refresh();
     apply();
     setWindowTitle(QString::fromStdString("meshlit - " + path));
@@ -240,6 +317,81 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
     if (!quiet) QMessageBox::warning(this, "meshlit", QString::fromStdString(e.what()));
     return e.what();
   }
+}
+
+void MainWindow::mesh_changed() {
+  overlays_->set_mesh(*mesh_);
+  empty_text_->hide();
+  diagnostics_->set_diagnostics(diagnose(*mesh_));
+}
+
+std::string MainWindow::set_orient(bool on) {
+  orient_ = on;
+  if (panel_->orient_box()->isChecked() != on) {
+    const QSignalBlocker quiet(panel_->orient_box());
+    panel_->orient_box()->setChecked(on);
+  }
+  if (!mesh_) return {};
+  // Read again rather than kept twice: unticking gives back the file's own winding.
+  try {
+    auto mesh = std::make_unique<LoadedMesh>(read_mesh_file(mesh_path_));
+    if (on) orient_mesh(*mesh);
+    view_->set_mesh(*mesh, scene_);
+    mesh_ = std::move(mesh);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  mesh_changed();
+  apply();
+  return {};
+}
+
+void MainWindow::set_multisamples(int samples) {
+  widget_->renderWindow()->SetMultiSamples(samples);
+  render();
+}
+
+int MainWindow::multisamples() const {
+  return widget_->renderWindow()->GetMultiSamples();
+}
+
+void MainWindow::show_instance(const FaultInstance* instance) {
+  overlays_->set_highlight(instance);
+  if (instance && mesh_) {
+    vtkCamera* c = view_->renderer()->GetActiveCamera();
+    CameraPose now;
+    c->GetPosition(&now.position.x);
+    c->GetFocalPoint(&now.focal_point.x);
+    c->GetViewUp(&now.view_up.x);
+    now.view_angle_degrees = c->GetViewAngle();
+    const glm::dmat4 m = view_->model();
+    const Bounds box = transformed_bounds(
+        {glm::dvec3(instance->lo[0], instance->lo[1], instance->lo[2]),
+         glm::dvec3(instance->hi[0], instance->hi[1], instance->hi[2])},
+        m);
+    const Vec3d lo = mesh_->mesh.n_vertices() ? mesh_->mesh.point(Mesh::VertexHandle(0)) : Vec3d(0);
+    Bounds all{glm::dvec3(lo[0], lo[1], lo[2]), glm::dvec3(lo[0], lo[1], lo[2])};
+    for (const auto v : mesh_->mesh.vertices()) {
+      const Vec3d& p = mesh_->mesh.point(v);
+      all.lo = glm::min(all.lo, glm::dvec3(p[0], p[1], p[2]));
+      all.hi = glm::max(all.hi, glm::dvec3(p[0], p[1], p[2]));
+    }
+    all = transformed_bounds(all, m);
+    // A vertex or a tiny edge is seen from a tenth of the mesh's size, with what is around it.
+    const double min_radius = 0.1 * glm::length(all.hi - all.lo);
+    const int* size = widget_->renderWindow()->GetSize();
+    const CameraPose pose = close_up(now, box, min_radius, size[0], size[1]);
+    Camera& cam = scene_.camera;
+    cam.position = pose.position;
+    cam.focal_point = pose.focal_point;
+    cam.view_up = pose.view_up;
+    cam.clipping_range.reset();
+    cam.azimuth_degrees = cam.elevation_degrees = 0;
+    cam.zoom = 1;
+    apply();
+    return;
+  }
+  render();
 }
 
 void MainWindow::apply() {

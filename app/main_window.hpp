@@ -3,10 +3,13 @@
 // renderer as meshlit-shot (lighting/vtk_scene.hpp), and a panel that edits the scene live.
 // Edits that change only values re-render at once; a structural one rebuilds the shader once.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include <QKeySequence>
 #include <QMainWindow>
 
 #include "lighting/overlays.hpp"
@@ -15,13 +18,26 @@
 #include "lighting/vtk_scene.hpp"
 #include "meshio/mesh.hpp"
 
+class QMenu;
 class QVTKOpenGLNativeWidget;
+class QAction;
 class QLabel;
 
 namespace meshlit {
 
 class SceneView;
 class ScenePanel;
+class DiagnosticsPanel;
+struct FaultInstance;
+
+// A key of the app, as Help > Keys lists it and as its action is bound: the one table both
+// come from (MainWindow::keys), so they cannot drift apart.
+struct KeyBinding {
+  QString menu;  // "File", "View", "Inspect", "Camera", "Shading"
+  QString text;  // what it does, in the menu's words
+  QKeySequence key;
+  QAction* action = nullptr;
+};
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -44,8 +60,25 @@ class MainWindow : public QMainWindow {
   Scene& edit_scene() { return scene_; }
   void apply();  // pushes the scene to the view and renders
   QVTKOpenGLNativeWidget* view_widget() const { return widget_; }
-  // The panel, for tests that drive the window as a person would.
+  // The panels, for tests that drive the window as a person would.
   ScenePanel* panel() const { return panel_; }
+  DiagnosticsPanel* diagnostics() const { return diagnostics_; }
+  // Every key and what it does (the menus' shortcuts), and Help > Keys' text made from them
+  // and from the mouse's bindings.
+  const std::vector<KeyBinding>& keys() const { return keys_; }
+  QString keys_help() const;
+  // --orient in the app (the Scene panel's "orient faces"): the mesh is read again and, when
+  // on, each component's winding made coherent (meshio/orient.hpp). Returns the error, or "".
+  std::string set_orient(bool on);
+  bool orient() const { return orient_; }
+  // Anti-aliasing: 0 (off) or 4 samples.
+  void set_multisamples(int samples);
+  int multisamples() const;
+  // The text shown over an empty view.
+  QLabel* empty_text() const { return empty_text_; }
+  // Frames a Diagnostics instance (lighting/camera.hpp close_up) and highlights it; nullptr
+  // removes the highlight and keeps the camera.
+  void show_instance(const FaultInstance* instance);
   const LoadedMesh* mesh() const { return mesh_.get(); }
 
   // The pixel probe at view pixel (x, y), origin bottom left: shows the reference's terms there
@@ -70,6 +103,9 @@ class MainWindow : public QMainWindow {
 
  private:
   void update_status();
+  void add_key(QMenu* menu, const QString& menu_name, const QString& text, const QKeySequence& key,
+               const std::function<void()>& run, bool checkable = false);
+  void mesh_changed();  // the overlays, diagnostics and empty text follow a new mesh
 
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   std::unique_ptr<SceneView> view_;
@@ -77,6 +113,11 @@ class MainWindow : public QMainWindow {
   Scene scene_;
   std::string scene_dir_ = ".";
   ScenePanel* panel_ = nullptr;
+  DiagnosticsPanel* diagnostics_ = nullptr;
+  std::vector<KeyBinding> keys_;
+  QLabel* empty_text_ = nullptr;
+  std::string mesh_path_;
+  bool orient_ = false;
   std::unique_ptr<Overlays> overlays_;
   OverlayFlags flags_;
   QLabel* probe_text_ = nullptr;

@@ -23,7 +23,8 @@
 int main(int argc, char** argv) {
   std::string path, screenshot, show, background_text;
   std::optional<double> glyph_scale;
-  int width = 0, height = 0;
+  int width = 0, height = 0, samples = 0;
+  bool orient = false;
   meshlit::CameraFlags camera_flags;
   // A number flag: the whole word must be a finite number.
   auto number = [](const char* flag, const char* text, std::optional<double>& out) {
@@ -58,11 +59,22 @@ int main(int argc, char** argv) {
           "  --view NAME            front, back, left, right, top, bottom, iso (camera.view)\n"
           "  --azimuth DEG, --elevation DEG, --zoom F   over camera.azimuth, .elevation, .zoom\n"
           "The scene format: docs/scene-format.md.\n"
-          "Keys: r reset camera, w wireframe, s surface; mouse: trackball camera. Help > Keys "
-          "lists them.\n"
+          "  --orient               make each component's winding coherent (the panel's "
+          "\"orient faces\")\n"
+          "  --samples N            anti-aliasing: 0 (off, the default) or 4 samples\n"
+          "Keys: Help > Keys (F1) lists every one (docs/app.md); mouse: trackball camera.\n"
           "Exit codes: 0 ok, 2 usage, 3 bad input, 4 rendering failed, 1 the screenshot cannot be\n"
           "written.\n");
       return meshlit::kExitOk;
+    } else if (a == "--orient") {
+      orient = true;
+    } else if (a == "--samples" && i + 1 < argc) {
+      const std::string n = argv[++i];
+      if (n != "0" && n != "4") {
+        std::fprintf(stderr, "meshlit: --samples: expected 0 or 4, got '%s'\n", n.c_str());
+        return meshlit::kExitUsage;
+      }
+      samples = n == "4" ? 4 : 0;
     } else if (a == "--screenshot" && i + 1 < argc) {
       screenshot = argv[++i];
     } else if (a == "--up" && i + 1 < argc) {
@@ -137,6 +149,8 @@ int main(int argc, char** argv) {
   window.overlay_flags() = f;
   window.set_background(background);
   window.set_camera_flags(camera_flags);
+  window.set_orient(orient);
+  if (samples) window.set_multisamples(samples);
   if (width > 0) window.view_widget()->setFixedSize(width, height);
   window.resize(1100, 750);
   window.show();

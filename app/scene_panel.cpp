@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include <QAbstractScrollArea>
 #include <QCheckBox>
+#include <QCoreApplication>
+#include <QEvent>
+#include <QScrollBar>
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -25,13 +29,13 @@ Rgba from_qcolor(const QColor& q) {
   return Rgba(q.redF(), q.greenF(), q.blueF(), q.alphaF());
 }
 
-void paint(QPushButton* b, const Rgba& c) {
+// The button shows the colour and its numbers: RGBA, or RGB where the field has no alpha.
+void paint(QPushButton* b, const Rgba& c, bool alpha = true) {
   const QColor q = to_qcolor(c);
-  b->setText(QString("%1 %2 %3 %4")
-                 .arg(c.r, 0, 'g', 3)
-                 .arg(c.g, 0, 'g', 3)
-                 .arg(c.b, 0, 'g', 3)
-                 .arg(c.a, 0, 'g', 3));
+  QString text =
+      QString("%1 %2 %3").arg(c.r, 0, 'g', 3).arg(c.g, 0, 'g', 3).arg(c.b, 0, 'g', 3);
+  if (alpha) text += QString(" %1").arg(c.a, 0, 'g', 3);
+  b->setText(text);
   b->setStyleSheet(QString("background-color: %1; color: %2")
                        .arg(q.name())
                        .arg(q.lightness() > 128 ? "black" : "white"));
@@ -78,6 +82,10 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   vertex_->addItems({"uniform", "area", "angle", "max", "file"});
   crease_ = spin(g, 0, 180, 5, 1);
   two_sided_ = new QCheckBox(g);
+  orient_ = new QCheckBox(g);
+  orient_->setToolTip(
+      "--orient: make each component's winding coherent (closed ones outward); the mesh is "
+      "read again");
   global_ambient_ = new QPushButton(g);
   background_ = new QPushButton(g);
   f->addRow("shading", shading_);
@@ -86,8 +94,9 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   f->addRow("vertex normals", vertex_);
   f->addRow("crease angle", crease_);
   f->addRow("two-sided", two_sided_);
+  f->addRow("orient faces", orient_);
   f->addRow("global ambient", global_ambient_);
-  f->addRow("background", background_);
+  f->addRow("background (RGB)", background_);
   top->addWidget(g);
   // -- lights
   auto* lg = new QGroupBox("Lights", this);
@@ -141,6 +150,12 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   mf->addRow("shininess", row(mg, {shininess_, shininess_value_}));
   top->addWidget(mg);
   top->addStretch();
+  for (QWidget* w : findChildren<QWidget*>())
+    if (qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QAbstractSlider*>(w) ||
+        qobject_cast<QComboBox*>(w)) {
+      w->setFocusPolicy(Qt::StrongFocus);  // not on the wheel alone
+      w->installEventFilter(this);
+    }
 
   // -- edits
   connect(shading_, qOverload<int>(&QComboBox::currentIndexChanged), this,
@@ -153,6 +168,7 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
           [this](int i) { edit(true, [&] { scene_->normals.vertex = VertexNormalSource(i); }); });
   connect(crease_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           [this](double v) { edit(true, [&] { scene_->normals.crease_angle_degrees = v; }); });
+  connect(orient_, &QCheckBox::toggled, this, [this](bool on) { emit orient_toggled(on); });
   connect(two_sided_, &QCheckBox::toggled, this,
           [this](bool on) { edit(false, [&] { scene_->two_sided = on; }); });
   auto colour = [this](QPushButton* b, const std::function<Rgba&()>& field, bool mesh = false) {
@@ -281,6 +297,18 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   });
 }
 
+bool ScenePanel::eventFilter(QObject* watched, QEvent* event) {
+  auto* w = qobject_cast<QWidget*>(watched);
+  if (event->type() != QEvent::Wheel || !w || w->hasFocus()) return false;
+  // Unfocused: the wheel scrolls the panel's scroll area instead, if it has one.
+  for (QWidget* p = parentWidget(); p; p = p->parentWidget())
+    if (auto* area = qobject_cast<QAbstractScrollArea*>(p)) {
+      QCoreApplication::sendEvent(area->viewport(), event);
+      return true;
+    }
+  return true;
+}
+
 void ScenePanel::edit(bool mesh_settings, const std::function<void()>& change) {
   if (syncing_ || !scene_) return;
   change();
@@ -308,7 +336,7 @@ void ScenePanel::refresh() {
   crease_->setValue(scene_->normals.crease_angle_degrees);
   two_sided_->setChecked(scene_->two_sided);
   paint(global_ambient_, scene_->global_ambient);
-  paint(background_, Rgba(scene_->background, 1));
+  paint(background_, Rgba(scene_->background, 1), false);
   const int keep = light_choice_->currentIndex();
   light_choice_->clear();
   for (std::size_t i = 0; i < scene_->lights.size(); ++i)

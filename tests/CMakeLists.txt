@@ -123,11 +123,9 @@ set_tests_properties(shot_showEveryOverlay PROPERTIES LABELS "cli;osmesa")
 # The desktop app in a real X window: Xvfb is started by the test's own command (xvfb-run).
 # Its reference image comes from meshlit-shot (a fixture), never from OSMesa in this process.
 find_package(Qt5 REQUIRED COMPONENTS Test)
-add_executable(app_tests app_test.cpp ${PROJECT_SOURCE_DIR}/app/main_window.cpp ${PROJECT_SOURCE_DIR}/app/main_window.hpp
-  ${PROJECT_SOURCE_DIR}/app/scene_panel.cpp ${PROJECT_SOURCE_DIR}/app/scene_panel.hpp)
+add_executable(app_tests app_test.cpp)
 set_target_properties(app_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(app_tests PRIVATE meshlit::lighting meshlit::meshio Qt5::Widgets Qt5::Test VTK::GUISupportQt
-  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::IOImage VTK::FiltersSources VTK::FiltersCore meshlit_warnings)
+target_link_libraries(app_tests PRIVATE meshlit_app_ui Qt5::Test VTK::IOImage meshlit_warnings)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(app_tests PRIVATE
   MESHLIT_SCENE="${PROJECT_SOURCE_DIR}/data/scenes/teapot-brass.json"
@@ -135,6 +133,7 @@ target_compile_definitions(app_tests PRIVATE
   MESHLIT_OUT="${CMAKE_CURRENT_BINARY_DIR}"
   MESHLIT_SHOT_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference.png"
   MESHLIT_TORUS="${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj"
+  MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHLIT_SHOT_TOP_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference-top.png")
 vtk_module_autoinit(TARGETS app_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
 # Qt wants a private runtime folder; CI has none.
@@ -154,6 +153,9 @@ set_tests_properties(app_screenshotCommand app_screenshotBadFile PROPERTIES LABE
 add_test(NAME app_screenshotWithOverlays COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:meshlit> --screenshot ${CMAKE_CURRENT_BINARY_DIR}/app-ov.png --size 160x120 --show wireframe,vertex-normals,face-normals,lights,suspects ${PROJECT_SOURCE_DIR}/data/scenes/spotlight.json)
 add_test(NAME app_unknownOverlay COMMAND ${expect} 2 "unknown overlay 'sparkles'" $<TARGET_FILE:meshlit> --show sparkles --screenshot ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 set_tests_properties(app_screenshotWithOverlays app_unknownOverlay PROPERTIES LABELS app ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}")
+add_test(NAME app_orientAndSamplesFlags COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" ${expect} 0 "" $<TARGET_FILE:meshlit> --screenshot ${CMAKE_CURRENT_BINARY_DIR}/app-orient.png --size 160x120 --orient --samples 4 ${td}/fix_cube_inconsistent_winding.obj)
+add_test(NAME app_badSamples COMMAND ${expect} 2 "--samples: expected 0 or 4, got '2'" $<TARGET_FILE:meshlit> --samples 2 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+set_tests_properties(app_orientAndSamplesFlags app_badSamples PROPERTIES LABELS app ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}")
 add_test(NAME app_noDisplay COMMAND ${expect} 4 "no X display" env -u DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:meshlit> data.obj)
 set_tests_properties(app_noDisplay PROPERTIES LABELS app)
 

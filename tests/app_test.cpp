@@ -8,22 +8,43 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTreeWidget>
+#include <QWheelEvent>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QtTest/qtestspontaneevent.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <vector>
 
+#include <QRegularExpression>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkProperty.h>
+
+#include "app/diagnostics_panel.hpp"
 #include "app/main_window.hpp"
 #include "app/scene_panel.hpp"
 #include "lighting/scene_json.hpp"
+#include "meshio/info.hpp"
 
 using namespace meshlit;
 
@@ -54,6 +75,77 @@ double differing_fraction(const std::string& a, const std::string& b) {
     if (d > 2) ++over;
   }
   return double(over) / double(n);
+}
+
+struct Rgb8 {
+  int w = 0, h = 0;
+  std::vector<unsigned char> rgb;  // rows from the top, as PNG
+};
+Rgb8 read_png(const std::string& path) {
+  vtkNew<vtkPNGReader> r;
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkImageData* im = r->GetOutput();
+  Rgb8 out;
+  out.w = im->GetDimensions()[0];
+  out.h = im->GetDimensions()[1];
+  if (im->GetNumberOfScalarComponents() != 3) return {};
+  const auto* p = static_cast<const unsigned char*>(im->GetScalarPointer());
+  out.rgb.resize(std::size_t(out.w) * std::size_t(out.h) * 3);
+  for (int y = 0; y < out.h; ++y)  // VTK's rows run from the bottom
+    std::copy_n(p + std::size_t(out.h - 1 - y) * std::size_t(out.w) * 3, std::size_t(out.w) * 3,
+                out.rgb.data() + std::size_t(y) * std::size_t(out.w) * 3);
+  return out;
+}
+
+// A 5 x 5 grid of unit quads in z = 0 over [0, 5]^2 with the quads at cells (1, 1) and (3, 3)
+// left out: three boundary loops, the outer border (its box centred at (2.5, 2.5)) and two
+// square holes (centred at (1.5, 1.5) and (3.5, 3.5)). Written by the test, so what it
+// expects comes from these numbers alone.
+std::string write_grid_with_two_holes() {
+  const std::string path = std::string(MESHLIT_OUT) + "/app-two-holes.obj";
+  std::ofstream o(path);
+  for (int j = 0; j <= 5; ++j)
+    for (int i = 0; i <= 5; ++i) o << "v " << i << " " << j << " 0\n";
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) {
+      if ((i == 1 && j == 1) || (i == 3 && j == 3)) continue;
+      const int a = j * 6 + i + 1;
+      o << "f " << a << " " << a + 1 << " " << a + 7 << " " << a + 6 << "\n";
+    }
+  return path;
+}
+
+glm::dvec3 focal_point(MainWindow& w) {
+  vtkCamera* c =
+      w.view_widget()->renderWindow()->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
+  glm::dvec3 f;
+  c->GetFocalPoint(&f.x);
+  return f;
+}
+
+// The highlight's colour, magenta (1, 0, 1), within 8/255; the centroid of those pixels.
+std::size_t magenta(const Rgb8& im, double* cx = nullptr, double* cy = nullptr) {
+  std::size_t n = 0;
+  double sx = 0, sy = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x) {
+      const unsigned char* p = &im.rgb[3 * (std::size_t(y) * std::size_t(im.w) + std::size_t(x))];
+      if (p[0] >= 247 && p[1] <= 8 && p[2] >= 247) {
+        ++n;
+        sx += x;
+        sy += y;
+      }
+    }
+  if (cx && n) *cx = sx / double(n);
+  if (cy && n) *cy = sy / double(n);
+  return n;
+}
+
+int row_of(DiagnosticsPanel* d, const char* kind) {
+  for (int r = 0; r < d->rows()->topLevelItemCount(); ++r)
+    if (d->rows()->topLevelItem(r)->text(0) == kind) return r;
+  return -1;
 }
 
 }  // namespace
@@ -206,6 +298,231 @@ class AppTest : public QObject {
     std::string text;
     std::getline(in, text);
     QCOMPARE(QString::fromStdString(text), QString("keep"));
+  }
+
+  // The Diagnostics panel counts the grid's three loops; selecting the row frames the first
+  // loop (its box's centre becomes the focal point, the picture centred on the highlight),
+  // Next and Previous step through the others, and the highlight goes with a new mesh.
+  void diagnosticsSelectionFramesEachLoop() {
+    MainWindow w;
+    w.view_widget()->setFixedSize(200, 200);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(w.open_path(write_grid_with_two_holes(), true)), QString());
+    DiagnosticsPanel* d = w.diagnostics();
+    const int loops = row_of(d, "boundary loops");
+    QVERIFY(loops >= 0);
+    QCOMPARE(d->rows()->topLevelItem(loops)->text(1), QString("3"));
+    QCOMPARE(d->rows()->topLevelItem(row_of(d, "non-manifold edges"))->text(1), QString("0"));
+    const std::string before = std::string(MESHLIT_OUT) + "/app-diag-none.png";
+    QVERIFY(w.save_screenshot(before));
+    QCOMPARE(magenta(read_png(before)), std::size_t(0));
+
+    const std::vector<glm::dvec3> centres = {{2.5, 2.5, 0}, {1.5, 1.5, 0}, {3.5, 3.5, 0}};
+    auto which = [&]() {
+      const glm::dvec3 f = focal_point(w);
+      for (std::size_t k = 0; k < centres.size(); ++k)
+        if (glm::length(f - centres[k]) < 1e-9) return int(k);
+      return -1;
+    };
+    d->rows()->setCurrentItem(d->rows()->topLevelItem(loops));  // as a click does
+    QCOMPARE(d->current_row(), loops);
+    const int first = which();
+    QVERIFY2(first >= 0, "the focal point is no loop's centre");
+    const std::string shot = std::string(MESHLIT_OUT) + "/app-diag-loop.png";
+    QVERIFY(w.save_screenshot(shot));
+    double cx = 0, cy = 0;
+    const Rgb8 im = read_png(shot);
+    QVERIFY2(magenta(im, &cx, &cy) > 40, "no highlight drawn");
+    // Each loop is symmetric about its centre: its highlight's pixels centre on the image's.
+    QVERIFY2(std::abs(cx - 99.5) < 3 && std::abs(cy - 99.5) < 3,
+             qPrintable(QString("highlight centred at (%1, %2)").arg(cx).arg(cy)));
+
+    QTest::mouseClick(d->next_button(), Qt::LeftButton);
+    const int second = which();
+    QVERIFY(second >= 0 && second != first);
+    d->next();
+    const int third = which();
+    QVERIFY(third >= 0 && third != first && third != second);
+    d->next();  // wraps around
+    QCOMPARE(which(), first);
+    QTest::mouseClick(d->previous_button(), Qt::LeftButton);
+    QCOMPARE(which(), third);
+
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_SCENE, true)), QString());
+    QCOMPARE(d->current_row(), -1);
+    QVERIFY(w.save_screenshot(shot));
+    QCOMPARE(magenta(read_png(shot)), std::size_t(0));
+  }
+
+  // The box with two faces wound inward: the panel's "orient faces" gives 8 vertices, closed,
+  // volume +8 (1 x 2 x 4), no flipped edge left; unticking gives back the file's winding.
+  void orientToggleFixesTheBoxsWinding() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(
+                 w.open_path(std::string(MESHLIT_TEST_DATA) + "/fix_cube_inconsistent_winding.obj",
+                             true)),
+             QString());
+    const int flipped = row_of(w.diagnostics(), "flipped edges");
+    QCOMPARE(w.diagnostics()->rows()->topLevelItem(flipped)->text(1), QString("6"));
+    QVERIFY(!mesh_info(*w.mesh()).volume);
+    w.panel()->orient_box()->click();
+    QVERIFY(w.orient());
+    const MeshInfo i = mesh_info(*w.mesh());
+    QCOMPARE(w.mesh()->mesh.n_vertices(), std::size_t(8));
+    QVERIFY(i.closed() && i.winding_consistent());
+    QVERIFY(i.volume && std::abs(*i.volume - 8) < 1e-12);
+    QCOMPARE(w.mesh()->report.faces_flipped, std::size_t(2));
+    QCOMPARE(w.diagnostics()->rows()->topLevelItem(flipped)->text(1), QString("0"));
+    w.panel()->orient_box()->click();
+    QVERIFY(!w.orient());
+    QCOMPARE(w.diagnostics()->rows()->topLevelItem(flipped)->text(1), QString("6"));
+  }
+
+  // Every action with a shortcut is in the key table, Help > Keys lists each one with its key,
+  // and no two share a key (Qt fires neither of two ambiguous shortcuts).
+  void keyTableIsHelpKeys() {
+    MainWindow w;
+    const QString help = w.keys_help();
+    std::set<QString> seen;
+    for (const KeyBinding& k : w.keys()) {
+      const QString key = k.key.toString(QKeySequence::NativeText);
+      QVERIFY2(seen.insert(key).second, qPrintable("two actions on " + key));
+      QVERIFY2(help.contains(QRegularExpression(
+                   "\\n  " + QRegularExpression::escape(key) + " *\\t[A-Za-z]+: " +
+                   QRegularExpression::escape(k.text) + "\\n")),
+               qPrintable("Help > Keys lacks " + key + " " + k.text));
+    }
+    int with_shortcut = 0;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (!a->shortcut().isEmpty()) {
+        ++with_shortcut;
+        QVERIFY2(seen.count(a->shortcut().toString(QKeySequence::NativeText)),
+                 qPrintable("not in the key table: " + a->text()));
+      }
+    QCOMPARE(with_shortcut, int(w.keys().size()));
+    QVERIFY(w.keys().size() >= 15);
+    QVERIFY(seen.count("Ctrl+O") && seen.count("W"));
+  }
+
+  // VTK's own keys do nothing: 3 (red/blue stereo) stays off, and w is meshlit's one
+  // wireframe (the overlay), never VTK's (which would draw every actor as lines).
+  void vtkKeysAreBlockedAndWIsTheOneWireframe() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_SCENE, true)), QString());
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    w.view_widget()->setFocus();
+    vtkRenderWindow* rw = w.view_widget()->renderWindow();
+    vtkRenderer* ren = rw->GetRenderers()->GetFirstRenderer();
+    const double focal_before[3] = {ren->GetActiveCamera()->GetFocalPoint()[0],
+                                    ren->GetActiveCamera()->GetFocalPoint()[1],
+                                    ren->GetActiveCamera()->GetFocalPoint()[2]};
+    for (char c : std::string("3sjtfpuce")) QTest::keyClick(w.view_widget(), c);
+    QVERIFY(!rw->GetStereoRender());
+    QVERIFY(w.isVisible());  // e would have ended the interaction
+    vtkActorCollection* actors = ren->GetActors();
+    actors->InitTraversal();
+    for (vtkActor* a = actors->GetNextActor(); a; a = actors->GetNextActor())
+      QCOMPARE(a->GetProperty()->GetRepresentation(), VTK_SURFACE);
+    QVERIFY(!w.overlay_flags().wireframe);
+    QTest::keyClick(w.view_widget(), Qt::Key_W);
+    QVERIFY(w.overlay_flags().wireframe);
+    actors->InitTraversal();
+    for (vtkActor* a = actors->GetNextActor(); a; a = actors->GetNextActor())
+      QCOMPARE(a->GetProperty()->GetRepresentation(), VTK_SURFACE);
+    QTest::keyClick(w.view_widget(), Qt::Key_W);
+    QVERIFY(!w.overlay_flags().wireframe);
+    QCOMPARE(ren->GetActiveCamera()->GetFocalPoint()[0], focal_before[0]);  // f: fly-to
+    QCOMPARE(ren->GetActiveCamera()->GetFocalPoint()[1], focal_before[1]);
+    QCOMPARE(ren->GetActiveCamera()->GetFocalPoint()[2], focal_before[2]);
+  }
+
+  // Five notches over a light's position scroll the panel and leave the light where it is;
+  // once the spin box has the focus, the wheel is its own.
+  void wheelOverThePanelScrollsItAndMovesNoLight() {
+    MainWindow w;
+    w.resize(700, 420);  // the panel is taller than its dock: it scrolls
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_SCENE, true)), QString());
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QScrollArea* area = nullptr;
+    for (QScrollArea* a : w.findChildren<QScrollArea*>())
+      if (a->widget() == w.panel()) area = a;
+    QVERIFY(area);
+    QScrollBar* bar = area->verticalScrollBar();
+    QVERIFY2(bar->maximum() > 0, "the panel does not scroll at this size: the check cannot tell");
+    bar->setValue(bar->maximum() / 2);
+    QDoubleSpinBox* spin = w.panel()->light_position(0);
+    QLineEdit* edit = spin->findChild<QLineEdit*>();  // where the pointer is, over the box
+    QVERIFY(edit);
+    w.view_widget()->setFocus();
+    const double value = spin->value();
+    const glm::dvec4 light = w.scene().lights[0].position;
+    const int scrolled = bar->value();
+    auto wheel = [&](QWidget* target, int notches) {
+      for (int k = 0; k < notches; ++k) {
+        QWheelEvent e(QPointF(5, 5), target->mapToGlobal(QPoint(5, 5)), QPoint(0, 0),
+                      QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        // As from the window system: Qt passes an event the line edit ignores on to the
+        // spin box and its parents only when it is spontaneous.
+        QSpontaneKeyEvent::setSpontaneous(&e);
+        qApp->notify(target, &e);  // sendEvent would make it not spontaneous again
+      }
+    };
+    wheel(edit, 5);
+    QCOMPARE(spin->value(), value);
+    QVERIFY(w.scene().lights[0].position == light);
+    QVERIFY2(bar->value() > scrolled, "the panel did not scroll");
+    spin->setFocus();
+    QVERIFY(spin->hasFocus());
+    wheel(edit, 5);
+    QVERIFY(spin->value() != value);
+    QVERIFY(w.scene().lights[0].position != light);
+  }
+
+  // Before any mesh the view says how to open one; the background is edited as RGB.
+  void emptyWindowSaysHowToOpenOne() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.empty_text()->isVisible());
+    QCOMPARE(w.empty_text()->text(), QString("Open a mesh (Ctrl+O) or drop one here"));
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_SCENE, true)), QString());
+    QVERIFY(!w.empty_text()->isVisible());
+    QCOMPARE(w.panel()->background_button()->text().split(' ').size(), 3);
+  }
+
+  // Anti-aliasing on: 4 samples, and the silhouette's pixels change while the flat inside
+  // of the image (most of it) does not.
+  void antiAliasingToggleSmoothsTheSilhouette() {
+    MainWindow w;
+    w.view_widget()->setFixedSize(200, 150);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_SCENE, true)), QString());
+    const std::string off = std::string(MESHLIT_OUT) + "/app-aa-off.png",
+                      on = std::string(MESHLIT_OUT) + "/app-aa-on.png";
+    QVERIFY(w.save_screenshot(off));
+    QAction* toggle = nullptr;
+    for (const KeyBinding& k : w.keys())
+      if (k.text.startsWith("Anti-aliasing")) toggle = k.action;
+    QVERIFY(toggle);
+    toggle->trigger();
+    QCOMPARE(w.multisamples(), 4);
+    QVERIFY(w.save_screenshot(on));
+    const double f = differing_fraction(off, on);
+    QVERIFY2(f > 0.003 && f < 0.25, qPrintable(QString("%1 of pixels changed").arg(f)));
+    toggle->trigger();
+    QCOMPARE(w.multisamples(), 0);
+    QVERIFY(w.save_screenshot(on));
+    QCOMPARE(differing_fraction(off, on), 0.0);
   }
 };
 
