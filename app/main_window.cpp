@@ -16,6 +16,7 @@
 #include <vtkRenderer.h>
 #include <QAction>
 #include <QApplication>
+#include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
@@ -543,6 +544,31 @@ bool MainWindow::save_screenshot(const std::string& path, int width, int height,
     widget_->resize(before);
   }
   return ok;
+}
+
+bool MainWindow::save_window_image(const std::string& path, std::string* error) {
+  render();
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  try {
+    if (!grab().save(&buffer, "PNG")) throw OutputError(path, "cannot encode the window as PNG");
+    write_file_atomically(path, png.constData(), std::size_t(png.size()));
+  } catch (const OutputError& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::select_diagnostic(const std::string& kind) {
+  const auto& rows = diagnostics_->diagnostics();
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    if (rows[r].kind == kind) {
+      diagnostics_->select(int(r));
+      return true;
+    }
+  return false;
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {

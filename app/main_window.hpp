@@ -54,6 +54,11 @@ class MainWindow : public QMainWindow {
   // On failure the one-line error goes to `error` if given, else to a message box.
   bool save_screenshot(const std::string& path, int width = 0, int height = 0,
                        std::string* error = nullptr);
+  // The whole window, panels and all, as a PNG (written whole or not at all).
+  bool save_window_image(const std::string& path, std::string* error);
+  // Selects the first instance of the Diagnostics row `kind` ("boundary loops"); false when
+  // there is no such kind.
+  bool select_diagnostic(const std::string& kind);
   void render();
 
   const Scene& scene() const { return scene_; }

@@ -21,7 +21,7 @@
 #include "meshio/errors.hpp"
 
 int main(int argc, char** argv) {
-  std::string path, screenshot, show, background_text;
+  std::string path, screenshot, window_image, show, background_text, diagnostic;
   std::optional<double> glyph_scale;
   int width = 0, height = 0, samples = 0;
   bool orient = false;
@@ -45,7 +45,10 @@ int main(int argc, char** argv) {
           "docs/scene-format.md.\n"
           "  --screenshot OUT.png   open the window, render the first frame, save it as OUT.png, "
           "exit\n"
-          "  --size WxH             the view's size in pixels (with --screenshot)\n"
+          "  --grab-window OUT.png  the same with the whole window, panels and all\n"
+          "  --size WxH             the view's size in pixels\n"
+          "  --diagnostic KIND      select the Diagnostics row KIND (\"boundary loops\", ...): its\n"
+          "                         first instance is framed and highlighted (docs/inspection.md)\n"
           "  --show LIST            overlays, comma-separated: wireframe, vertex-normals, "
           "face-normals,\n"
           "                         lights, suspects (degenerate faces, Newell/cross over 5 "
@@ -75,6 +78,10 @@ int main(int argc, char** argv) {
         return meshlit::kExitUsage;
       }
       samples = n == "4" ? 4 : 0;
+    } else if (a == "--grab-window" && i + 1 < argc) {
+      window_image = argv[++i];
+    } else if (a == "--diagnostic" && i + 1 < argc) {
+      diagnostic = argv[++i];
     } else if (a == "--screenshot" && i + 1 < argc) {
       screenshot = argv[++i];
     } else if (a == "--up" && i + 1 < argc) {
@@ -156,12 +163,27 @@ int main(int argc, char** argv) {
   window.show();
   app.processEvents();
 
+  const bool batch = !screenshot.empty() || !window_image.empty();
   if (!path.empty()) {
-    const std::string error = window.open_path(path, !screenshot.empty());
-    if (!error.empty() && !screenshot.empty()) {
+    const std::string error = window.open_path(path, batch);
+    if (!error.empty() && batch) {
       std::fprintf(stderr, "meshlit: %s\n", error.c_str());
       return meshlit::kExitBadInput;
     }
+  }
+  if (!diagnostic.empty() && !window.select_diagnostic(diagnostic)) {
+    std::fprintf(stderr, "meshlit: --diagnostic: no kind '%s' (docs/inspection.md lists them)\n",
+                 diagnostic.c_str());
+    return meshlit::kExitUsage;
+  }
+  if (!window_image.empty()) {
+    app.processEvents();
+    std::string error;
+    if (!window.save_window_image(window_image, &error)) {
+      std::fprintf(stderr, "meshlit: %s\n", error.c_str());
+      return meshlit::kExitOther;
+    }
+    if (screenshot.empty()) return meshlit::kExitOk;
   }
   if (!screenshot.empty()) {
     app.processEvents();

@@ -51,7 +51,7 @@ CameraPose close_up(const CameraPose& now, const Bounds& box, double min_radius,
                     int height) {
   CameraPose out = now;
   out.focal_point = (box.lo + box.hi) * 0.5;
-  const double radius = std::max(glm::length(box.hi - box.lo), min_radius);  // 2·r = diagonal
+  const double radius = std::max(0.75 * glm::length(box.hi - box.lo), min_radius);  // 1.5·r
   double theta = glm::radians(now.view_angle_degrees);
   if (height > width) theta = 2 * std::atan(std::tan(theta / 2) * width / height);
   glm::dvec3 back = now.position - now.focal_point;

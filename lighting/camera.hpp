@@ -50,10 +50,10 @@ CameraPose resolve_camera(const Camera& camera, const Bounds& world_bounds, int 
 
 // A close-up of `box` (world coordinates) for the Diagnostics panel: the camera keeps its
 // direction of view, its up vector and its angle, and moves so that the box's centre is the
-// focal point and a sphere of radius max(2·r, min_radius), r half the box's diagonal, just
+// focal point and a sphere of radius max(1.5·r, min_radius), r half the box's diagonal, just
 // fills the view by the framing camera's rule (distance radius / sin(θ/2), θ the smaller of
-// the two angles). The instance then fills about half the view, with its surroundings; a
-// point or a tiny edge is seen from min_radius.
+// the two angles). The instance then fills about two thirds of the view, with some of its
+// surroundings; a point or a tiny edge is seen from min_radius.
 CameraPose close_up(const CameraPose& now, const Bounds& box, double min_radius, int width,
                     int height);
 

@@ -19,6 +19,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
@@ -131,6 +132,10 @@ struct Overlays::Impl {
   Layer wire, vnormals, fnormals, lights, suspect, boundary, nm_edges, nm_vertices, flipped,
       components, highlight;
   std::optional<FaultInstance> selected;
+  // The highlight is drawn by a renderer of its own on the window's next layer, with the
+  // same camera and a cleared depth buffer: over the surface even where the surface hides
+  // it (a hole seen through the mesh, an edge behind a fold).
+  vtkNew<vtkRenderer> top;
   long selection_generation = 0;
 
   // Lines and points are drawn 2 units nearer the eye than coincident polygons, polygons over
@@ -201,6 +206,17 @@ Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
   m.highlight.actor->GetProperty()->SetPointSize(12);
   m.highlight.mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-4, -4);
   m.highlight.mapper->SetRelativeCoincidentTopologyPointOffsetParameter(-4);
+  if (vtkRenderWindow* window = renderer->GetRenderWindow()) {
+    renderer->RemoveActor(m.highlight.actor);
+    m.top->AddActor(m.highlight.actor);
+    m.top->SetLayer(1);
+    m.top->PreserveColorBufferOn();
+    m.top->PreserveDepthBufferOff();
+    m.top->InteractiveOff();
+    m.top->SetActiveCamera(renderer->GetActiveCamera());
+    if (window->GetNumberOfLayers() < 2) window->SetNumberOfLayers(2);
+    window->AddRenderer(m.top);
+  }
 }
 
 Overlays::~Overlays() {
@@ -209,6 +225,8 @@ Overlays::~Overlays() {
                          &impl_->nm_vertices, &impl_->flipped, &impl_->components,
                          &impl_->highlight})
     impl_->renderer->RemoveActor(l->actor);
+  impl_->top->RemoveActor(impl_->highlight.actor);
+  if (vtkRenderWindow* window = impl_->top->GetRenderWindow()) window->RemoveRenderer(impl_->top);
 }
 
 void Overlays::set_mesh(const LoadedMesh& mesh) {
