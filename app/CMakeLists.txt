@@ -6,7 +6,8 @@ foreach(tool info normals gen)
   target_include_directories(meshlit-${tool} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
 
-add_executable(meshlit-bench meshlit_bench.cpp bench_normals.cpp bench_load.cpp bench_render.cpp offscreen_osmesa.cpp)
+add_executable(meshlit-bench meshlit_bench.cpp bench_normals.cpp bench_load.cpp bench_render.cpp
+  bench_overlays.cpp offscreen_osmesa.cpp)
 set_target_properties(meshlit-bench PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(meshlit-bench PRIVATE OSMesa meshlit::lighting meshlit::meshio CLI11::CLI11
   nlohmann_json::nlohmann_json VTK::FiltersCore VTK::IOPLY VTK::IOGeometry VTK::IOImage VTK::CommonDataModel

@@ -19,5 +19,6 @@ struct BenchOptions {
 int bench_normals(const BenchOptions& o);
 int bench_load(const BenchOptions& o);
 int bench_render(const BenchOptions& o);
+int bench_overlays(const BenchOptions& o);
 
 }  // namespace meshlit

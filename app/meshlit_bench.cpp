@@ -11,14 +11,17 @@ int main(int argc, char** argv) {
       "  normals: face method x weighting x precision x creases on a torus with exact\n"
       "           normals, beside OpenMesh update_normals, vtkPolyDataNormals, a flat\n"
       "           float loop and memcpy.\n"
-      "  load:    binary PLY and OBJ into the mesh, beside OpenMesh and VTK readers.",
+      "  load:    binary PLY and OBJ into the mesh, beside OpenMesh and VTK readers.\n"
+      "  render:  frame times through OSMesa against VTK's stock mapper.\n"
+      "  overlays: an orbit's frame time with wireframe and boundary shown against none.",
       "meshlit-bench"};
   app.require_subcommand(1);
   BenchOptions o;
   for (CLI::App* sub :
        {app.add_subcommand("normals", "normals: error and time"),
         app.add_subcommand("load", "mesh loading time"),
-        app.add_subcommand("render", "frame times through OSMesa against VTK's stock mapper")}) {
+        app.add_subcommand("render", "frame times through OSMesa against VTK's stock mapper"),
+        app.add_subcommand("overlays", "orbit frame times with and without overlays")}) {
     sub->add_option("--faces", o.faces, "triangles in the torus")->capture_default_str();
     sub->add_option("--runs", o.runs, "timed runs (median reported)")->capture_default_str();
     sub->add_flag("--json", o.json, "one JSON object per measurement");
@@ -28,12 +31,14 @@ int main(int argc, char** argv) {
       "--only", o.only, "only the meshlit cases containing this, e.g. newell+uniform");
   app.get_subcommand("load")->add_option("--dir", o.dir, "folder for the temporary files (/tmp)");
   app.get_subcommand("render")->add_option("--dir", o.dir, "folder for the temporary files (/tmp)");
-  app.get_subcommand("render")
-      ->add_option("--samples", o.samples, "multisamples, 0..4")
-      ->check(CLI::Range(0, 4));
+  for (const char* sub : {"render", "overlays"})
+    app.get_subcommand(sub)
+        ->add_option("--samples", o.samples, "multisamples, 0..4")
+        ->check(CLI::Range(0, 4));
   return tool_main(app, argc, argv, [&] {
     if (app.got_subcommand("normals")) return bench_normals(o);
     if (app.got_subcommand("render")) return bench_render(o);
+    if (app.got_subcommand("overlays")) return bench_overlays(o);
     return bench_load(o);
   });
 }
