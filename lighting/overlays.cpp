@@ -12,6 +12,8 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkConeSource.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -108,6 +110,33 @@ void lines(vtkPolyData* out, const Segs& segs, const std::vector<std::size_t>* c
   out->SetPoints(pts);
   out->SetLines(cells);
   if (colour) out->GetCellData()->SetScalars(rgb);
+}
+
+// Lines between shared points, each point stored once however many edges meet there: for a
+// mesh's wireframe a sixth of the points a pair per edge would store and upload (at 1M faces
+// 12 MB instead of 72; the frame time did not change measurably, see docs/inspection.md).
+void indexed_lines(vtkPolyData* out, const std::vector<glm::dvec3>& points,
+                   const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(vtkIdType(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) xyz->SetTypedTuple(vtkIdType(i), &points[i].x);
+  vtkNew<vtkPoints> pts;
+  pts->SetData(xyz);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(vtkIdType(edges.size() + 1));
+  connectivity->SetNumberOfValues(vtkIdType(2 * edges.size()));
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    offsets->SetValue(vtkIdType(i), vtkIdType(2 * i));
+    connectivity->SetValue(vtkIdType(2 * i), edges[i].first);
+    connectivity->SetValue(vtkIdType(2 * i + 1), edges[i].second);
+  }
+  offsets->SetValue(vtkIdType(edges.size()), vtkIdType(2 * edges.size()));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  out->Initialize();
+  out->SetPoints(pts);
+  out->SetLines(cells);
 }
 
 }  // namespace
@@ -290,9 +319,9 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
     }
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    Segs segs;
-    for (const auto& [u, w] : edges) segs.push_back({file_point(u), file_point(w)});
-    lines(m.wire.data, segs);
+    std::vector<glm::dvec3> points(t.points.size());
+    for (std::size_t v = 0; v < points.size(); ++v) points[v] = file_point(std::uint32_t(v));
+    indexed_lines(m.wire.data, points, edges);
   });
 
   auto* lit = view.const_actor_input();
