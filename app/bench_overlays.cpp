@@ -121,10 +121,16 @@ int bench_overlays(const BenchOptions& o) {
                              {"wireframe+boundary", "wireframe,boundary", {}},
                              {"wireframe", "wireframe", {}},
                              {"boundary", "boundary", {}}};
-  for (Case& c : cases) {
-    OverlayFlags f;
-    parse_overlay_list(c.show, f);
-    c.t = orbit(mesh, scene, f, o.samples, frames);
+  // Three rounds of every case in turn, each case's fastest round kept: on a shared 2-core
+  // machine one round's median moved by up to 30 % between runs.
+  for (int round = 0; round < 3; ++round)
+    for (Case& c : cases) {
+      OverlayFlags f;
+      parse_overlay_list(c.show, f);
+      const OrbitTiming t = orbit(mesh, scene, f, o.samples, frames);
+      if (round == 0 || t.median_ms < c.t.median_ms) c.t = t;
+    }
+  for (const Case& c : cases) {
     if (o.json)
       std::printf("%s\n", nlohmann::json{{"bench", "overlays"},
                                          {"case", c.name},
@@ -140,7 +146,8 @@ int bench_overlays(const BenchOptions& o) {
   if (!o.json) {
     std::printf(
         "overlays: orbit around a torus of %zu triangles with %zu holes (%zu boundary edges, "
-        "built in %.0f ms), %dx%d, %d multisamples, %d frames %.0f degrees apart\n",
+        "built in %.0f ms), %dx%d, %d multisamples, %d frames %.0f degrees apart, the fastest of 3 "
+        "rounds\n",
         std::size_t(mesh.mesh.n_faces()), topo.boundary_loops, topo.boundary_edges.size(),
         build_ms, width, height, o.samples, frames, 360.0 / frames);
     std::printf("  %-20s %12s %12s %12s %8s\n", "shown", "first (ms)", "median (ms)", "mean (ms)",
