@@ -167,8 +167,12 @@ struct Overlays::Impl {
   vtkNew<vtkRenderer> top;
   long selection_generation = 0;
 
-  // Lines and points are drawn 2 units nearer the eye than coincident polygons, polygons over
-  // the surface 1 unit (the lit surface's own offset is zero: its shader does not change).
+  // Polygons over the surface are drawn 1 unit nearer the eye (glPolygonOffset's factor and
+  // units); the lit surface's own offset is zero, so its shader does not change. Lines and
+  // points get no slope term from GL (VTK moves their depth in the fragment shader by the
+  // units alone), so 2 units left a line hidden by the steep faces around it: the edge of
+  // a fin seen obliquely showed 3 of its pixels. 200 units (about 3e-3 of the depth range)
+  // show it whole (OverlayImage.nonManifoldEdgeOfAFinSeenObliquely).
   void setup(Layer& l, double r, double g, double b, bool polygons, bool per_cell_colour) {
     l.mapper->SetInputData(l.data);
     if (per_cell_colour) {
@@ -180,8 +184,8 @@ struct Overlays::Impl {
     }
     if (polygons)
       l.mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1, -1);
-    l.mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2, -2);
-    l.mapper->SetRelativeCoincidentTopologyPointOffsetParameter(-2);
+    l.mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2, -200);
+    l.mapper->SetRelativeCoincidentTopologyPointOffsetParameter(-200);
     l.actor->SetMapper(l.mapper);
     l.actor->GetProperty()->SetColor(r, g, b);
     l.actor->GetProperty()->LightingOff();
@@ -233,8 +237,8 @@ Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
   m.setup(m.highlight, 1.0, 0.0, 1.0, false, false);
   m.highlight.actor->GetProperty()->SetLineWidth(5);
   m.highlight.actor->GetProperty()->SetPointSize(12);
-  m.highlight.mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-4, -4);
-  m.highlight.mapper->SetRelativeCoincidentTopologyPointOffsetParameter(-4);
+  m.highlight.mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-4, -400);
+  m.highlight.mapper->SetRelativeCoincidentTopologyPointOffsetParameter(-400);
   if (vtkRenderWindow* window = renderer->GetRenderWindow()) {
     renderer->RemoveActor(m.highlight.actor);
     m.top->AddActor(m.highlight.actor);

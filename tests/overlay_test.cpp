@@ -434,6 +434,35 @@ TEST(OverlayImage, nonManifoldEdgeOfAFin) {
   save_on_failure(shot, "overlay-non-manifold");
 }
 
+TEST(OverlayImage, nonManifoldEdgeOfAFinSeenObliquely) {
+  // The fin above from azimuth 30, elevation 30: the steep faces beside the edge must not
+  // hide it (lines need a depth offset of their own). Metric: orange pixels along the
+  // projected edge, at least 0.8 per pixel of its length, none farther than 2.5 px from it.
+  const std::vector<std::array<double, 3>> p = {{-1, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-1, 1, 0},
+                                                {1, -1, 0},  {1, 1, 0},  {0, -1, 1}, {0, 1, 1}};
+  const LoadedMesh mesh =
+      mesh_from_polygons(p, {{0, 1, 2, 3}, {1, 4, 5, 2}, {1, 6, 7, 2}}, "fin");
+  Scene s = scene();
+  s.camera.azimuth_degrees = 30;
+  s.camera.elevation_degrees = 30;
+  OverlayFlags f;
+  f.non_manifold = true;
+  const Shot shot = shoot(mesh, s, &f);
+  const contract::Camera cam = contract::camera(s, test::points_of(mesh.mesh));
+  const glm::dvec2 a = contract::project(cam, s.width, s.height, {0, -1, 0}),
+                   b = contract::project(cam, s.width, s.height, {0, 1, 0});
+  auto orange = [](glm::ivec3 c) { return c.r > 200 && c.g > 80 && c.g < 150 && c.b < 50; };
+  int n = 0;
+  for (int y = 0; y < shot.h; ++y)
+    for (int x = 0; x < shot.w; ++x)
+      if (orange(shot.at(x, y))) {
+        ++n;
+        EXPECT_LE(segment_distance({x + 0.5, y + 0.5}, a, b), 2.5) << x << "," << y;
+      }
+  EXPECT_GT(n, int(0.8 * glm::length(b - a)));
+  save_on_failure(shot, "overlay-non-manifold-oblique");
+}
+
 TEST(OverlayImage, suspectsExactlyOverTheNonPlanarQuadAndGoneAboveItsDisagreement) {
   // Three separate unit squares in z = 0; the middle one's last corner lifted 0.3 towards the
   // camera. Its cross-product normal, (p1 - p0) x (p2 - p0), stays +z while Newell's tilts by
