@@ -407,6 +407,38 @@ class AppTest : public QObject {
     QVERIFY(seen.count("Ctrl+O") && seen.count("W"));
   }
 
+  // docs/app.md's key table names exactly the keys the window has ("`Alt+1` … `Alt+7`" is
+  // the seven of them).
+  void keysInTheDocs() {
+    MainWindow w;
+    std::ifstream in(MESHLIT_APP_DOC);
+    std::string line;
+    bool in_keys = false;
+    std::set<QString> documented;
+    while (std::getline(in, line)) {
+      if (line.rfind("## ", 0) == 0) in_keys = line == "## Keys";
+      if (!in_keys || line.rfind("| `", 0) != 0) continue;
+      const QString cell = QString::fromStdString(line).section('|', 1, 1);
+      QStringList keys;
+      QRegularExpressionMatchIterator it = QRegularExpression("`([^`]+)`").globalMatch(cell);
+      while (it.hasNext()) keys << it.next().captured(1);
+      if (cell.contains(QString::fromUtf8("…")) && keys.size() == 2) {
+        const QString prefix = keys[0].chopped(1);
+        for (int k = keys[0].back().digitValue(); k <= keys[1].back().digitValue(); ++k)
+          documented.insert(prefix + QString::number(k));
+      } else {
+        for (const QString& k : keys) documented.insert(k);
+      }
+    }
+    QVERIFY2(documented.size() >= 15, "no key table found in docs/app.md");
+    std::set<QString> bound;
+    for (const KeyBinding& k : w.keys()) bound.insert(k.key.toString(QKeySequence::NativeText));
+    for (const QString& k : bound)
+      QVERIFY2(documented.count(k), qPrintable("docs/app.md does not list " + k));
+    for (const QString& k : documented)
+      QVERIFY2(bound.count(k), qPrintable("docs/app.md lists " + k + ", which is bound to nothing"));
+  }
+
   // VTK's own keys do nothing: 3 (red/blue stereo) stays off, and w is meshlit's one
   // wireframe (the overlay), never VTK's (which would draw every actor as lines).
   void vtkKeysAreBlockedAndWIsTheOneWireframe() {
