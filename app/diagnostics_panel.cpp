@@ -55,6 +55,10 @@ void DiagnosticsPanel::set_diagnostics(std::vector<Diagnostic> rows) {
   syncing_ = false;
 }
 
+void DiagnosticsPanel::set_status(const QString& text) {
+  if (row_ < 0) what_->setText(text);
+}
+
 void DiagnosticsPanel::clear() {
   syncing_ = true;
   rows_->clear();

@@ -23,6 +23,7 @@ class DiagnosticsPanel : public QWidget {
   explicit DiagnosticsPanel(QWidget* parent = nullptr);
   void set_diagnostics(std::vector<Diagnostic> rows);  // shows them, nothing selected
   void clear();
+  void set_status(const QString& text);  // shown while nothing is selected
   // Selects instance `instance` of row `row` (wrapping around); a row without instances
   // selects nothing.
   void select(int row, int instance = 0);

@@ -271,7 +271,9 @@ QString MainWindow::keys_help() const {
   return t;
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  if (diagnosing_.valid()) diagnosing_.wait();
+}
 
 std::string MainWindow::open_path(const std::string& path, bool quiet) {
   try {
@@ -285,7 +287,7 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
       if (scene.mesh.empty()) throw InputError(path, "mesh", "the scene names no mesh to open");
       mesh_path = (fs::path(dir) / scene.mesh).string();
     }
-    auto mesh = std::make_unique<LoadedMesh>(read_mesh_file(mesh_path));
+    auto mesh = std::make_shared<LoadedMesh>(read_mesh_file(mesh_path));
     if (orient_) orient_mesh(*mesh);
     MaterialOverrides from_file;
     if (!mesh->material_library.empty()) {
@@ -323,7 +325,31 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
 void MainWindow::mesh_changed() {
   overlays_->set_mesh(*mesh_);
   empty_text_->hide();
-  diagnostics_->set_diagnostics(diagnose(*mesh_));
+  diagnostics_->clear();
+  diagnostics_->set_status("Looking for faults...");
+  if (diagnosing_.valid()) diagnosing_.wait();  // one at a time
+  const long generation = ++diagnostics_generation_;
+  diagnosing_ = std::async(std::launch::async, [this, mesh = mesh_, generation] {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto rows = std::make_shared<std::vector<Diagnostic>>(diagnose(*mesh));
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    // Back on the window's thread; the destructor waits for this thread, so `this` lives.
+    QMetaObject::invokeMethod(
+        this,
+        [this, rows, generation, ms] {
+          if (generation != diagnostics_generation_) return;  // a newer mesh is looked at
+          diagnostics_->set_diagnostics(std::move(*rows));
+          diagnostics_->set_status(QString("found in %1 ms").arg(ms, 0, 'f', 0));
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void MainWindow::wait_for_diagnostics() {
+  if (!diagnosing_.valid()) return;
+  diagnosing_.wait();
+  QCoreApplication::processEvents();  // delivers the rows
 }
 
 std::string MainWindow::set_orient(bool on) {
@@ -335,7 +361,7 @@ std::string MainWindow::set_orient(bool on) {
   if (!mesh_) return {};
   // Read again rather than kept twice: unticking gives back the file's own winding.
   try {
-    auto mesh = std::make_unique<LoadedMesh>(read_mesh_file(mesh_path_));
+    auto mesh = std::make_shared<LoadedMesh>(read_mesh_file(mesh_path_));
     if (on) orient_mesh(*mesh);
     view_->set_mesh(*mesh, scene_);
     mesh_ = std::move(mesh);

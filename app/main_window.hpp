@@ -4,6 +4,7 @@
 // Edits that change only values re-render at once; a structural one rebuilds the shader once.
 
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -68,6 +69,9 @@ class MainWindow : public QMainWindow {
   // The panels, for tests that drive the window as a person would.
   ScenePanel* panel() const { return panel_; }
   DiagnosticsPanel* diagnostics() const { return diagnostics_; }
+  // The panel's rows are found on a thread of their own (2.5 s for 1.3M faces): the window
+  // opens a mesh without waiting for them. This waits, and fills the panel.
+  void wait_for_diagnostics();
   // Every key and what it does (the menus' shortcuts), and Help > Keys' text made from them
   // and from the mouse's bindings.
   const std::vector<KeyBinding>& keys() const { return keys_; }
@@ -114,7 +118,10 @@ class MainWindow : public QMainWindow {
 
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   std::unique_ptr<SceneView> view_;
-  std::unique_ptr<LoadedMesh> mesh_;
+  // Shared with the thread that looks for the Diagnostics panel's faults.
+  std::shared_ptr<const LoadedMesh> mesh_;
+  std::future<void> diagnosing_;
+  long diagnostics_generation_ = 0;
   Scene scene_;
   std::string scene_dir_ = ".";
   ScenePanel* panel_ = nullptr;

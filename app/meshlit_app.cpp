@@ -171,6 +171,7 @@ int main(int argc, char** argv) {
       return meshlit::kExitBadInput;
     }
   }
+  if (!diagnostic.empty()) window.wait_for_diagnostics();
   if (!diagnostic.empty() && !window.select_diagnostic(diagnostic)) {
     std::fprintf(stderr, "meshlit: --diagnostic: no kind '%s' (docs/inspection.md lists them)\n",
                  diagnostic.c_str());

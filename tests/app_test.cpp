@@ -309,6 +309,7 @@ class AppTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QCOMPARE(QString::fromStdString(w.open_path(write_grid_with_two_holes(), true)), QString());
+    w.wait_for_diagnostics();
     DiagnosticsPanel* d = w.diagnostics();
     const int loops = row_of(d, "boundary loops");
     QVERIFY(loops >= 0);
@@ -365,11 +366,13 @@ class AppTest : public QObject {
                  w.open_path(std::string(MESHLIT_TEST_DATA) + "/fix_cube_inconsistent_winding.obj",
                              true)),
              QString());
+    w.wait_for_diagnostics();
     const int flipped = row_of(w.diagnostics(), "flipped edges");
     QCOMPARE(w.diagnostics()->rows()->topLevelItem(flipped)->text(1), QString("6"));
     QVERIFY(!mesh_info(*w.mesh()).volume);
     w.panel()->orient_box()->click();
     QVERIFY(w.orient());
+    w.wait_for_diagnostics();
     const MeshInfo i = mesh_info(*w.mesh());
     QCOMPARE(w.mesh()->mesh.n_vertices(), std::size_t(8));
     QVERIFY(i.closed() && i.winding_consistent());
@@ -378,6 +381,7 @@ class AppTest : public QObject {
     QCOMPARE(w.diagnostics()->rows()->topLevelItem(flipped)->text(1), QString("0"));
     w.panel()->orient_box()->click();
     QVERIFY(!w.orient());
+    w.wait_for_diagnostics();
     QCOMPARE(w.diagnostics()->rows()->topLevelItem(flipped)->text(1), QString("6"));
   }
 
