@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include <OpenMesh/Core/System/omstream.hh>
@@ -33,7 +34,19 @@ void MeshBuilder::reserve(std::size_t vertices, std::size_t faces) {
   out_.mesh.reserve(vertices, faces + faces / 2 + 3, faces);
   out_.file_vertex.reserve(vertices);
   out_.file_face.reserve(faces);
+  reserved_vertices_ = vertices;
+  reserved_faces_ = faces;
 }
+
+namespace {
+// Only text formats give lines (Place::line 0 otherwise): their arrays are reserved when the
+// first line comes, so that binary formats pay nothing.
+void record_line(std::vector<std::uint32_t>& lines, std::size_t line, std::size_t reserve) {
+  if (!line) return;
+  if (lines.empty()) lines.reserve(reserve);
+  lines.push_back(static_cast<std::uint32_t>(std::min<std::size_t>(line, UINT32_MAX)));
+}
+}  // namespace
 
 void MeshBuilder::add_vertex(double x, double y, double z, const Place& place) {
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
@@ -42,6 +55,7 @@ void MeshBuilder::add_vertex(double x, double y, double z, const Place& place) {
                          " has a coordinate that is not a finite number");
   }
   out_.file_vertex.push_back(static_cast<std::uint32_t>(out_.mesh.n_vertices()));
+  record_line(out_.vertex_line, place.line, reserved_vertices_);
   out_.mesh.add_vertex(Vec3d(x, y, z));
   out_.file_vertex_count = out_.mesh.n_vertices();
 }
@@ -96,6 +110,7 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
                            const Vec3d* normals) {
   LoadReport& r = out_.report;
   const std::size_t file_face = r.faces_in_file++;
+  record_line(out_.face_line, place.line, reserved_faces_);  // a face dropped below keeps it
   // Only formatted when something is reported (this runs once per face).
   auto where = [&] {
     return (place.line ? place.str() + ": " : std::string()) + "face " + std::to_string(file_face);
@@ -202,6 +217,14 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
 }
 
 void MeshBuilder::finish() {
+  // The contract (mesh.hpp): a line for every file face and vertex, or none at all.
+  if (out_.face_line.size() != out_.report.faces_in_file ||
+      out_.vertex_line.size() != out_.file_vertex_count) {
+    out_.face_line.clear();
+    out_.face_line.shrink_to_fit();
+    out_.vertex_line.clear();
+    out_.vertex_line.shrink_to_fit();
+  }
   if (!all_corners_have_normals_) {
     out_.file_corner_normals.clear();
     out_.file_corner_normals.shrink_to_fit();

@@ -26,7 +26,8 @@ class MeshBuilder {
   MeshBuilder(LoadedMesh& out, std::string path);
   void reserve(std::size_t vertices, std::size_t faces);
 
-  // Throws InputError at `place` if a coordinate is not finite.
+  // Throws InputError at `place` if a coordinate is not finite. A `place.line` is recorded
+  // as the vertex's line (LoadedMesh::vertex_line), add_face's as the face's.
   void add_vertex(double x, double y, double z, const Place& place);
 
   // `indices` are 0-based file vertex indices, checked against the vertices added so far.
@@ -61,6 +62,7 @@ class MeshBuilder {
   long long first_repeated_vertex();
   void new_pass();
   std::vector<std::uint32_t> seen_;  // per file vertex: the pass that last met it
+  std::size_t reserved_vertices_ = 0, reserved_faces_ = 0;  // as reserve() was told
   std::uint32_t pass_ = 0;
 };
 

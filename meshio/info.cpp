@@ -350,4 +350,25 @@ MeshTopology mesh_topology(const LoadedMesh& lm) {
   return out;
 }
 
+FilePlace file_place(const LoadedMesh& m, std::size_t mesh_face, std::size_t mesh_vertex) {
+  FilePlace p;
+  p.face = m.file_face.empty() ? std::uint32_t(mesh_face) : m.file_face[mesh_face];
+  p.vertex = m.file_vertex.empty() ? std::uint32_t(mesh_vertex) : m.file_vertex[mesh_vertex];
+  if (p.face < m.face_line.size()) p.face_line = m.face_line[p.face];
+  if (p.vertex < m.vertex_line.size()) p.vertex_line = m.vertex_line[p.vertex];
+  return p;
+}
+
+std::string why_no_lines(const LoadedMesh& m) {
+  if (!m.face_line.empty()) return "";
+  const std::string& f = m.format;
+  if (f == "ply-binary-le" || f == "ply-binary-be") return "binary PLY";
+  if (f == "stl") return "binary STL";
+  if (f == "om") return "OpenMesh .om, binary";
+  if (f == "vtp") return ".vtp, read by VTK";
+  if (f == "vtk") return "legacy .vtk, read by VTK";
+  if (f == "generated" || f.empty()) return "made in memory";
+  return f;
+}
+
 }  // namespace meshlit

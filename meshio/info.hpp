@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "meshio/mesh.hpp"
@@ -96,5 +97,18 @@ struct MeshTopology {
   std::size_t components = 0;
 };
 MeshTopology mesh_topology(const LoadedMesh& m);
+
+// Where a face of the mesh and one of its vertices are in the file, for the app's pixel probe:
+// the indices the file gives them (0-based, in the file's order, whatever the loader dropped
+// or copied) and their 1-based lines, 0 when the format has no lines (LoadedMesh::face_line).
+struct FilePlace {
+  std::uint32_t face = 0;    // LoadedMesh::file_face of the mesh face
+  std::uint32_t vertex = 0;  // LoadedMesh::file_vertex of the mesh vertex
+  std::uint32_t face_line = 0, vertex_line = 0;
+};
+// `mesh_face` and `mesh_vertex` index m.mesh's faces and vertices.
+FilePlace file_place(const LoadedMesh& m, std::size_t mesh_face, std::size_t mesh_vertex);
+// Why the file has no lines to name ("binary PLY", "binary STL", ...), "" when it has them.
+std::string why_no_lines(const LoadedMesh& m);
 
 }  // namespace meshlit

@@ -55,6 +55,17 @@ struct LoadedMesh {
   std::size_t file_vertex_count = 0;
   std::vector<std::uint32_t> file_vertex;  // per mesh vertex
   std::vector<std::uint32_t> file_face;    // per mesh face: its index among the file's faces
+  // Where the file writes each of its faces and vertices, so that a person can go to it: the
+  // 1-based line, indexed by FILE face (the values file_face holds, and also the faces the
+  // loader dropped) and by FILE vertex (file_vertex's values; a copy has its original's line).
+  // A face's line is that of its OBJ `f`, its OFF or ASCII PLY row, or its ASCII STL
+  // `facet`; a vertex's that of its `v` or row, or for STL (whose corners are welded into
+  // vertices) that of the first `vertex` at its place. Both are empty, together, when the
+  // format has no lines: binary PLY and STL, .om, .vtp, legacy .vtk (read by VTK) and meshes
+  // made in memory. A line past 2^32 - 1 (never in a file under the 2 GiB read limit) is
+  // saturated there.
+  std::vector<std::uint32_t> face_line;
+  std::vector<std::uint32_t> vertex_line;
   // Normals stored in the file, if every kept face corner has one: one per face corner, in the
   // order of the mesh's faces and of each face's vertices (as face_table() lists corners).
   std::vector<Vec3d> file_corner_normals;

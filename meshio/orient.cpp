@@ -191,6 +191,9 @@ void orient_mesh(LoadedMesh& m) {
     }
     // Every face was kept before, so it is kept again, in the same order.
     out.file_face = m.file_face;
+    // Indexed by the file's faces and vertices, which the new build keeps: the file's lines stand.
+    out.face_line = m.face_line;
+    out.vertex_line = m.vertex_line;
     // What loading found stays; the copies are those of the new build, its messages naming
     // the file's face.
     report.messages.erase(

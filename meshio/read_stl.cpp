@@ -109,7 +109,7 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
   std::uint32_t v[3];
   int in_loop = -1;  // corners seen in the current loop, -1 outside a loop
   bool in_solid = false, ended = false;
-  std::size_t loop_line = 0;
+  std::size_t loop_line = 0, facet_line = 0;
   while (c.next_line()) {
     if (c.at_line_end(false)) continue;
     std::string_view kw = c.word();
@@ -120,6 +120,7 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
       in_solid = false;
     } else if (kw == "facet" || kw == "endfacet") {
       if (!in_solid) c.fail("'" + std::string(kw) + "' outside 'solid'");
+      facet_line = kw == "facet" ? c.line() : 0;
     } else if (kw == "outer") {
       if (in_loop >= 0) c.fail("'outer loop' inside a loop");
       in_loop = 0;
@@ -133,7 +134,8 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
     } else if (kw == "endloop") {
       if (in_loop != 3)
         c.fail("a facet with " + std::to_string(std::max(in_loop, 0)) + " vertices, expected 3");
-      b.add_face(v, 3, Place{loop_line, 0});
+      // The face is where its facet starts (a loop without one, where the loop does).
+      b.add_face(v, 3, Place{facet_line ? facet_line : loop_line, 0});
       in_loop = -1;
     } else {
       c.fail("unexpected '" + std::string(kw) + "' in ASCII STL");

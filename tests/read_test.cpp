@@ -1112,7 +1112,7 @@ const FixCase kFix[] = {
      0,
      {{0, 1, 2}, {0, 2, 3}},
      {0, 1},
-     {"line 17: face 2", "dropped", "fewer than 3"}},
+     {"line 16: face 2", "dropped", "fewer than 3"}},
 };
 
 class Recoverable : public ::testing::TestWithParam<FixCase> {};
