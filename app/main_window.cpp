@@ -281,12 +281,25 @@ void MainWindow::flip_shading() {
 
 std::optional<Probe> MainWindow::probe_at(int x, int y) {
   if (!mesh_) return std::nullopt;
-  std::optional<Probe> p = probe(*view_, widget_->renderWindow(), x, y);
+  if (overlays_->marker()) {  // the pixel as the surface shows it, not the last marker over it
+    overlays_->set_marker(std::nullopt);
+    render();
+  }
+  std::optional<Probe> p = probe(*view_, *mesh_, widget_->renderWindow(), x, y);
   if (!p) {
     probe_text_->setText("off the surface");
     return p;
   }
-  QString t;
+  // Indices as the file counts them from 0; OBJ's own vertex numbers count from 1.
+  const std::string no_lines = why_no_lines(*mesh_);
+  QString t = QString("face %1%2   nearest vertex %3%4%5%6\n")
+                  .arg(p->file.face)
+                  .arg(no_lines.empty() ? QString(", line %1").arg(p->file.face_line) : "")
+                  .arg(p->file.vertex)
+                  .arg(mesh_->format == "obj" ? QString(" (OBJ's %1)").arg(p->file.vertex + 1) : "")
+                  .arg(no_lines.empty() ? QString(", line %1").arg(p->file.vertex_line) : "")
+                  .arg(no_lines.empty() ? "" : QString("   line: none (%1)")
+                                                   .arg(QString::fromStdString(no_lines)));
   t += QString("world (%1, %2, %3)   eye (%4, %5, %6)   normal (%7, %8, %9)%10\n")
            .arg(p->world.x, 0, 'g', 5)
            .arg(p->world.y, 0, 'g', 5)
@@ -327,6 +340,8 @@ std::optional<Probe> MainWindow::probe_at(int x, int y) {
            .arg(p->screen.g)
            .arg(p->screen.b);
   probe_text_->setText(t);
+  overlays_->set_marker(p->model);
+  render();
   return p;
 }
 

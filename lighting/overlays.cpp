@@ -128,7 +128,8 @@ struct Overlays::Impl {
     bool built = false;
   };
   Layer wire, vnormals, fnormals, lights, suspect, boundary, nm_edges, nm_vertices, flipped,
-      components;
+      components, marker;
+  std::optional<glm::dvec3> marker_at;  // model coordinates
 
   // Lines and points are drawn 2 units nearer the eye than coincident polygons, polygons over
   // the surface 1 unit (the lit surface's own offset is zero: its shader does not change).
@@ -193,12 +194,15 @@ Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
   m.nm_vertices.actor->GetProperty()->SetPointSize(7);
   m.setup(m.flipped, 0.0, 0.9, 1.0, true, false);
   m.setup(m.components, 1, 1, 1, true, true);
+  m.setup(m.marker, kMarkerRgb[0], kMarkerRgb[1], kMarkerRgb[2], false, false);
+  m.marker.actor->GetProperty()->SetLineWidth(3);
 }
 
 Overlays::~Overlays() {
   for (Impl::Layer* l : {&impl_->wire, &impl_->vnormals, &impl_->fnormals, &impl_->lights,
                          &impl_->suspect, &impl_->boundary, &impl_->nm_edges,
-                         &impl_->nm_vertices, &impl_->flipped, &impl_->components})
+                         &impl_->nm_vertices, &impl_->flipped, &impl_->components,
+                         &impl_->marker})
     impl_->renderer->RemoveActor(l->actor);
 }
 
@@ -206,7 +210,16 @@ void Overlays::set_mesh(const LoadedMesh& mesh) {
   impl_->mesh = &mesh;
   impl_->table = face_table(mesh.mesh);
   impl_->topology.reset();
+  impl_->marker_at.reset();  // it marked a point of the mesh before
   ++impl_->mesh_generation;
+}
+
+void Overlays::set_marker(std::optional<glm::dvec3> point) {
+  impl_->marker_at = point;
+}
+
+std::optional<glm::dvec3> Overlays::marker() const {
+  return impl_->marker_at;
 }
 
 std::size_t Overlays::suspect_face_count() const {
@@ -222,7 +235,8 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
   const bool have = m.mesh != nullptr;
   if (!have) {
     for (Impl::Layer* l : {&m.wire, &m.vnormals, &m.fnormals, &m.lights, &m.suspect,
-                           &m.boundary, &m.nm_edges, &m.nm_vertices, &m.flipped, &m.components})
+                           &m.boundary, &m.nm_edges, &m.nm_vertices, &m.flipped, &m.components,
+                           &m.marker})
       l->actor->VisibilityOff();
     return;
   }
@@ -379,6 +393,21 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
       colour[face] = m.topo().face_component[face];
     }
     polygons(m.components.data, faces, &colour);
+  });
+
+  const glm::dvec3 mark = m.marker_at.value_or(glm::dvec3(0));
+  m.refresh(m.marker, m.marker_at.has_value(), with({diagonal, mark.x, mark.y, mark.z}), [&] {
+    // Arms along the world axes: whichever way the surface faces, some lie along it (drawn
+    // above it by the line offset) or stand out of it.
+    const glm::dvec3 c = glm::dvec3(model * glm::dvec4(mark, 1));
+    const double arm = kMarkerScale * diagonal;
+    Segs segs;
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::dvec3 d(0);
+      d[axis] = arm;
+      segs.push_back({c - d, c + d});
+    }
+    lines(m.marker.data, segs);
   });
 
   // Lights in world coordinates for the camera as it is now (camera lights follow it): the key

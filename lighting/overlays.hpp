@@ -15,6 +15,8 @@
 //   flipped         faces whose winding disagrees with their neighbours' (those --orient
 //                   would reverse)
 //   components      every face in its component's colour
+// and, not a flag but a point, the probe's marker: a small 3D cross (arms kMarkerScale x the
+// mesh's diagonal) in magenta where the app's pixel probe picked the surface.
 // They draw above the surface through VTK's coincident topology resolution (polygon offset,
 // the lit surface's own parameters left at zero, so its shader is unchanged). Each layer is
 // built when it is first shown and again only when what it shows changes (the mesh, the model
@@ -23,7 +25,10 @@
 // VTK headers stay out of this header.
 
 #include <memory>
+#include <optional>
 #include <string>
+
+#include <glm/vec3.hpp>
 
 #include "lighting/scene.hpp"
 #include "meshio/mesh.hpp"
@@ -33,6 +38,10 @@ class vtkRenderer;
 namespace meshlit {
 
 class SceneView;
+
+// The marker's arms, from its centre, as a fraction of the mesh's diagonal; its colour.
+inline constexpr double kMarkerScale = 0.02;
+inline constexpr double kMarkerRgb[3] = {1.0, 0.0, 1.0};
 
 struct OverlayFlags {
   bool wireframe = false, vertex_normals = false, face_normals = false, lights = false,
@@ -58,7 +67,11 @@ class Overlays {
   ~Overlays();
   Overlays(const Overlays&) = delete;
   Overlays& operator=(const Overlays&) = delete;
-  void set_mesh(const LoadedMesh& mesh);  // kept by reference until the next set_mesh
+  void set_mesh(const LoadedMesh& mesh);  // kept by reference until the next set_mesh; no marker
+  // The probe's marker at `point`, in the mesh's own coordinates (so that it stays on the
+  // surface when the transform changes), or none; shown from the next update.
+  void set_marker(std::optional<glm::dvec3> point);
+  std::optional<glm::dvec3> marker() const;
   // Shows what the flags ask for over the scene and camera as they are now, rebuilding only
   // the layers whose input changed.
   void update(const SceneView& view, const OverlayFlags& flags);

@@ -83,6 +83,7 @@ struct SceneView::Impl {
   bool cpu = false;
   std::string mesh_path;
   unsigned mesh_generation = 0;  // counts set_mesh calls
+  std::vector<std::uint32_t> face_first_triangle;  // per mesh face, and one past the last
   std::optional<CameraInputs> camera_inputs;
 
   void upload(vtkShaderProgram* p);
@@ -323,8 +324,12 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     for (std::size_t c = 0; c < nc; ++c) render_vertex[c] = vtkIdType(n.slot_of_corner(table, c));
   }
   // Polygons as fans from their first vertex, as the contract has every renderer split them.
+  std::vector<std::uint32_t>& first = impl_->face_first_triangle;
+  first.assign(1, 0);
+  first.reserve(table.face_count() + 1);
   for (std::size_t face = 0; face < table.face_count(); ++face) {
     const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
+    first.push_back(first.back() + (e - b) - 2);
     for (std::uint32_t c = b + 1; c + 1 < e; ++c) {
       const vtkIdType ids[3] = {render_vertex[b], render_vertex[c], render_vertex[c + 1]};
       tris->InsertNextCell(3, ids);
@@ -461,8 +466,16 @@ vtkPolyData* SceneView::const_actor_input() const {
 vtkMatrix4x4* SceneView::const_actor_matrix() const {
   return impl_->actor->GetUserMatrix();
 }
+std::size_t SceneView::face_of_triangle(long long cell) const {
+  const std::vector<std::uint32_t>& first = impl_->face_first_triangle;
+  if (first.size() < 2 || cell < 0) return first.empty() ? 0 : first.size() - 1;
+  // The last face whose first triangle is at or before the cell.
+  const auto it = std::upper_bound(first.begin(), first.end(), std::uint64_t(cell));
+  return std::size_t(it - first.begin()) - 1;
+}
 
-std::optional<Probe> probe(SceneView& view, vtkRenderWindow* window, int x, int y) {
+std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWindow* window,
+                           int x, int y) {
   vtkNew<vtkCellPicker> picker;
   picker->SetTolerance(0);
   picker->PickFromListOn();
@@ -500,6 +513,22 @@ std::optional<Probe> probe(SceneView& view, vtkRenderWindow* window, int x, int 
   pd->GetPoint(cell->GetPointId(1), &b.x);
   pd->GetPoint(cell->GetPointId(2), &c.x);
   const bool front_facing = glm::dot(nm * glm::cross(b - a, c - a), -p.eye) > 0;
+  p.model = glm::dvec3(glm::inverse(view.model()) * glm::dvec4(p.world, 1));
+  p.mesh_face = view.face_of_triangle(picker->GetCellId());
+  if (p.mesh_face < mesh.mesh.n_faces()) {
+    // Nearest as seen: in world space, where a non-uniform scale may have changed which it is.
+    double best = INFINITY;
+    for (const Mesh::VertexHandle v : mesh.mesh.fv_range(Mesh::FaceHandle(int(p.mesh_face)))) {
+      const Vec3d& q = mesh.mesh.point(v);
+      const double d =
+          glm::length(glm::dvec3(view.model() * glm::dvec4(q[0], q[1], q[2], 1)) - p.world);
+      if (d < best) {
+        best = d;
+        p.mesh_vertex = std::size_t(v.idx());
+      }
+    }
+    p.file = file_place(mesh, p.mesh_face, p.mesh_vertex);
+  }
   const Scene& s = view.scene();
   p.back = s.two_sided && !front_facing;
   p.shade = shade(p.eye, p.back ? -p.normal_eye : p.normal_eye, p.back ? view.back() : view.front(),

@@ -19,6 +19,7 @@
 #include "lighting/model.hpp"
 #include "lighting/scene.hpp"
 #include "lighting/shader.hpp"
+#include "meshio/info.hpp"
 #include "meshio/mesh.hpp"
 
 class vtkRenderer;
@@ -77,6 +78,9 @@ class SceneView {
   vtkActor* actor();
   vtkPolyData* const_actor_input() const;  // what the lit actor draws (model coords)
   vtkMatrix4x4* const_actor_matrix() const;
+  // The mesh face that triangle `cell` of const_actor_input() belongs to (polygons are drawn
+  // as fans, face by face); the mesh's face count for a cell past the last.
+  std::size_t face_of_triangle(long long cell) const;
 
  private:
   struct Impl;
@@ -84,9 +88,13 @@ class SceneView {
 };
 
 // What the app's pixel probe shows for one point of the surface: the CPU reference's terms
-// there, beside the colour on screen.
+// there, beside the colour on screen, and where the face and its nearest vertex are in the file.
 struct Probe {
   glm::dvec3 world{0}, eye{0};  // the picked point
+  glm::dvec3 model{0};          // the same in the mesh's own coordinates (before the transform)
+  std::size_t mesh_face = 0;    // the face picked, in mesh.mesh
+  std::size_t mesh_vertex = 0;  // its vertex nearest the point (in world space), in mesh.mesh
+  FilePlace file;               // both as the file numbers them, and their lines
   glm::dvec3 normal_eye{0};     // the normal the mode lights it with
   bool back = false;            // lit as a back face (two-sided)
   Shade shade;                  // the reference, term by term
@@ -94,8 +102,9 @@ struct Probe {
 };
 
 // Picks the surface under window pixel (x, y) (origin bottom left) and evaluates the
-// reference there; nullopt off the surface.
-std::optional<Probe> probe(SceneView& view, vtkRenderWindow* window, int x, int y);
+// reference there; nullopt off the surface. `mesh` is the one last given to view.set_mesh.
+std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWindow* window,
+                           int x, int y);
 
 // Frame times for benchmarks: one first frame (which builds any program), then `frames` more,
 // each after the camera is marked modified and each waited for (glFinish).

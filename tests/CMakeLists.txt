@@ -135,6 +135,7 @@ target_compile_definitions(app_tests PRIVATE
   MESHLIT_OUT="${CMAKE_CURRENT_BINARY_DIR}"
   MESHLIT_SHOT_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference.png"
   MESHLIT_TORUS="${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj"
+  MESHLIT_BINARY_PLY="${CMAKE_CURRENT_SOURCE_DIR}/data/ok_cube_binary_le.ply"
   MESHLIT_SHOT_TOP_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference-top.png")
 vtk_module_autoinit(TARGETS app_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
 # Qt wants a private runtime folder; CI has none.

@@ -5,12 +5,15 @@
 // off by more than 2/255).
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSurfaceFormat>
@@ -23,7 +26,10 @@
 
 #include "app/main_window.hpp"
 #include "app/scene_panel.hpp"
+#include "contract.hpp"
+#include "lighting/overlays.hpp"
 #include "lighting/scene_json.hpp"
+#include "lighting/vtk_scene.hpp"
 
 using namespace meshlit;
 
@@ -54,6 +60,30 @@ double differing_fraction(const std::string& a, const std::string& b) {
     if (d > 2) ++over;
   }
   return double(over) / double(n);
+}
+
+// Pixels of the view's last frame in the probe marker's colour, within `radius` of (x, y)
+// (any radius: the whole frame).
+int marker_pixels(MainWindow& w, int x, int y, int radius = 1 << 20) {
+  vtkRenderWindow* rw = w.view_widget()->renderWindow();
+  const int width = rw->GetSize()[0], height = rw->GetSize()[1];
+  const std::vector<unsigned char> rgb = read_rgb(rw);
+  int n = 0;
+  for (int j = std::max(0, y - radius); j < std::min(height, y + radius + 1); ++j)
+    for (int i = std::max(0, x - radius); i < std::min(width, x + radius + 1); ++i) {
+      const unsigned char* p = &rgb[3 * (std::size_t(j) * std::size_t(width) + std::size_t(i))];
+      if (p[0] == std::lround(255 * kMarkerRgb[0]) && p[1] == std::lround(255 * kMarkerRgb[1]) &&
+          p[2] == std::lround(255 * kMarkerRgb[2]))
+        ++n;
+    }
+  return n;
+}
+
+QString probe_text(MainWindow& w) {
+  for (QDockWidget* d : w.findChildren<QDockWidget*>())
+    if (d->windowTitle().startsWith("Probe"))
+      if (auto* label = qobject_cast<QLabel*>(d->widget())) return label->text();
+  return {};
 }
 
 }  // namespace
@@ -153,6 +183,97 @@ class AppTest : public QObject {
                               .arg(p->screen[k])
                               .arg(p->shade.colour[k] * 255)));
     QVERIFY(!w.probe_at(2, 2).has_value());  // the background
+  }
+
+  void probeNamesTheFilesFaceNearestVertexAndLinesAndMarksThePoint() {
+    // A 3 x 3 grid of unit quads in z = 0 over [-1.5, 1.5]^2, written with comments, blank
+    // lines and a face the loader drops before the quads, so that file face, mesh face,
+    // index and line all differ; the lines are counted as they are written.
+    const std::string path = std::string(MESHLIT_OUT) + "/app-probe-grid.obj";
+    std::string text;
+    int line = 0;
+    auto add_line = [&](const std::string& s) {
+      text += s + "\n";
+      return ++line;
+    };
+    std::vector<int> vertex_line, face_line;
+    add_line("# a 3 x 3 grid for the probe");
+    add_line("");
+    for (int j = 0; j <= 3; ++j)
+      for (int i = 0; i <= 3; ++i)
+        vertex_line.push_back(
+            add_line("v " + std::to_string(i - 1.5) + " " + std::to_string(j - 1.5) + " 0"));
+    add_line("# dropped: file face 0");
+    face_line.push_back(add_line("f 1 2 1"));
+    add_line("");
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        const int a = 1 + j * 4 + i;  // OBJ counts from 1
+        face_line.push_back(add_line("f " + std::to_string(a) + " " + std::to_string(a + 1) + " " +
+                                 std::to_string(a + 5) + " " + std::to_string(a + 4)));
+      }
+    std::ofstream(path, std::ios::binary) << text;
+
+    MainWindow w;
+    w.view_widget()->setFixedSize(200, 150);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(w.open_path(path, true)), QString());
+    QCOMPARE(int(w.mesh()->mesh.n_faces()), 9);
+    w.render();
+    // A point of quad (i 2, j 1), file face 1 + 3 j + i = 6, nearest its corner (0.5, -0.5):
+    // file vertex 4 j + i = 6 (OBJ's 7). Its pixel by the contract's camera.
+    Scene s = w.scene();
+    s.width = 200;
+    s.height = 150;
+    std::vector<contract::V3> corners;
+    for (const auto& v : w.mesh()->mesh.vertices())
+      corners.push_back({w.mesh()->mesh.point(v)[0], w.mesh()->mesh.point(v)[1], 0});
+    const glm::dvec2 at = contract::project(contract::camera(s, corners), 200, 150, {0.75, -0.2, 0});
+    const int x = int(at.x), y = int(at.y);
+    QCOMPARE(marker_pixels(w, x, y), 0);
+    const std::optional<Probe> p = w.probe_at(x, y);
+    QVERIFY(p.has_value());
+    QCOMPARE(int(p->file.face), 6);
+    QCOMPARE(int(p->mesh_face), 5);
+    QCOMPARE(int(p->file.vertex), 6);
+    QCOMPARE(int(p->file.face_line), face_line[6]);
+    QCOMPARE(int(p->file.vertex_line), vertex_line[6]);
+    const QString said = probe_text(w);
+    QVERIFY2(said.contains(QString("face 6, line %1").arg(face_line[6])), qPrintable(said));
+    QVERIFY2(said.contains(QString("nearest vertex 6 (OBJ's 7), line %1").arg(vertex_line[6])),
+             qPrintable(said));
+    // The marker: on the probed pixel's neighbourhood, nowhere far from it.
+    QVERIFY2(marker_pixels(w, x, y, 3) > 0, "no marker at the probed point");
+    QCOMPARE(marker_pixels(w, x, y, 12), marker_pixels(w, x, y));
+    QVERIFY(w.save_screenshot(std::string(MESHLIT_OUT) + "/app-probe-marker.png"));
+    // Probing the same pixel again reads the surface there, not the marker over it.
+    const std::optional<Probe> again = w.probe_at(x, y);
+    QVERIFY(again.has_value());
+    QVERIFY(again->screen != glm::ivec3(255, 0, 255));
+    QVERIFY(marker_pixels(w, x, y, 3) > 0);
+    // The background: no point, no marker.
+    QVERIFY(!w.probe_at(2, 2).has_value());
+    QCOMPARE(marker_pixels(w, x, y), 0);
+    QCOMPARE(probe_text(w), QString("off the surface"));
+    // Another mesh takes the marker with the one it was on.
+    QVERIFY(w.probe_at(x, y).has_value());
+    QVERIFY(marker_pixels(w, x, y) > 0);
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_TORUS, true)), QString());
+    QCOMPARE(marker_pixels(w, x, y), 0);
+  }
+
+  void probeOfABinaryFileSaysItHasNoLines() {
+    MainWindow w;
+    w.view_widget()->setFixedSize(200, 150);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_BINARY_PLY, true)), QString());
+    w.render();
+    const std::optional<Probe> p = w.probe_at(100, 75);
+    QVERIFY(p.has_value());
+    QCOMPARE(int(p->file.face_line), 0);
+    QVERIFY2(probe_text(w).contains("line: none (binary PLY)"), qPrintable(probe_text(w)));
   }
 
   void overlaysDoNotRebuildTheLitShaderAndFlipKeepsTheCamera() {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -36,8 +37,10 @@ struct Shot {
   }
 };
 
-// Renders `mesh` under `s` with the overlays `f` (none: no Overlays object at all).
-Shot shoot(const LoadedMesh& mesh, const Scene& s, const OverlayFlags* f, int frames = 1) {
+// Renders `mesh` under `s` with the overlays `f` (none: no Overlays object at all), and the
+// probe's marker at `marker` (model coordinates) if given.
+Shot shoot(const LoadedMesh& mesh, const Scene& s, const OverlayFlags* f, int frames = 1,
+           std::optional<glm::dvec3> marker = std::nullopt) {
   OffscreenContext context(s.width, s.height);
   vtkGenericOpenGLRenderWindow* window = context.window();
   window->SetMultiSamples(0);
@@ -50,6 +53,7 @@ Shot shoot(const LoadedMesh& mesh, const Scene& s, const OverlayFlags* f, int fr
   if (f) {
     overlays = std::make_unique<Overlays>(view.renderer());
     overlays->set_mesh(mesh);
+    overlays->set_marker(marker);
   }
   for (int k = 0; k < frames; ++k) {
     if (overlays) overlays->update(view, *f);
@@ -134,10 +138,11 @@ TEST(OverlayShader, everyOverlayLeavesTheLitProgramAsItWas) {
                                "non-manifold,flipped,components",
                                all),
             "");
-  const Shot over = shoot(mesh, s, &all, 3);
+  const Shot over = shoot(mesh, s, &all, 3, glm::dvec3(0.3, 0.2, 0));  // and the probe's marker
   EXPECT_EQ(over.vs, plain.vs);
   EXPECT_EQ(over.fs, plain.fs);
   EXPECT_EQ(over.builds, plain.builds);
+  EXPECT_NE(over.rgb, plain.rgb);  // they were drawn
   // And the lit program built again without overlays, after them, is still the same.
   const Shot after = shoot(mesh, s, nullptr);
   EXPECT_EQ(after.fs, plain.fs);
@@ -177,6 +182,36 @@ TEST(OverlayRebuild, eachLayerBuiltOncePerChange) {
   view.set_scene(moved, front, front, true);
   o.update(view, f);
   EXPECT_EQ(o.rebuilds(), 16);
+}
+
+// The probe's marker: a cross in its colour, centred on the point, its arms kMarkerScale x the
+// diagonal; none once taken away.
+TEST(OverlayImage, markerIsASmallCrossOnThePoint) {
+  const LoadedMesh mesh = grid(4);
+  const Scene s = scene();
+  OverlayFlags none;
+  const glm::dvec3 point(0.3, -0.4, 0);
+  const Shot shot = shoot(mesh, s, &none, 1, point);
+  const contract::Camera cam = contract::camera(s, test::points_of(mesh.mesh));
+  const glm::dvec2 centre = contract::project(cam, s.width, s.height, point);
+  const double arm = kMarkerScale * 2 * std::sqrt(2.0);  // the grid's diagonal is 2 sqrt 2
+  const double reach = glm::length(contract::project(cam, s.width, s.height, point + glm::dvec3(arm, 0, 0)) - centre);
+  const glm::ivec3 magenta(255 * kMarkerRgb[0], 255 * kMarkerRgb[1], 255 * kMarkerRgb[2]);
+  int on = 0, near_centre = 0;
+  for (int y = 0; y < shot.h; ++y)
+    for (int x = 0; x < shot.w; ++x) {
+      if (shot.at(x, y) != magenta) continue;
+      ++on;
+      const double d = glm::length(glm::dvec2(x + 0.5, y + 0.5) - centre);
+      EXPECT_LE(d, reach + 2.5) << "marker pixel " << x << "," << y << " away from the point";
+      near_centre += d <= 2;
+    }
+  EXPECT_GT(on, 4 * reach);  // both arms in the grid's plane, 3 pixels wide
+  EXPECT_GT(near_centre, 0);
+  save_on_failure(shot, "overlay-marker");
+  const Shot gone = shoot(mesh, s, &none, 1, std::nullopt);
+  for (int y = 0; y < gone.h; ++y)
+    for (int x = 0; x < gone.w; ++x) ASSERT_NE(gone.at(x, y), magenta) << x << "," << y;
 }
 
 TEST(OverlayImage, boundaryExactlyAlongAnOpenGridsBorder) {
