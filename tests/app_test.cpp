@@ -256,9 +256,13 @@ class AppTest : public QObject {
     QVERIFY(!w.probe_at(2, 2).has_value());
     QCOMPARE(marker_pixels(w, x, y), 0);
     QCOMPARE(probe_text(w), QString("off the surface"));
-    // Another mesh takes the marker with the one it was on.
+    // Opening a mesh takes the marker away, even the same file again (where a marker kept in
+    // the mesh's coordinates would still be on view).
     QVERIFY(w.probe_at(x, y).has_value());
     QVERIFY(marker_pixels(w, x, y) > 0);
+    QCOMPARE(QString::fromStdString(w.open_path(path, true)), QString());
+    QCOMPARE(marker_pixels(w, x, y), 0);
+    QVERIFY(w.probe_at(x, y).has_value());
     QCOMPARE(QString::fromStdString(w.open_path(MESHLIT_TORUS, true)), QString());
     QCOMPARE(marker_pixels(w, x, y), 0);
   }

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -260,6 +261,11 @@ std::vector<LinesCase> cases() {
   return out;
 }
 
+// Named in test output by its name, not its bytes.
+void PrintTo(const LinesCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
 class FileLines : public ::testing::TestWithParam<LinesCase> {};
 
 TEST_P(FileLines, everyFaceAndVertexIsOnItsLineInTheFile) {
@@ -313,6 +319,9 @@ struct NoLinesCase {
   const char* file;
   const char* why;
 };
+void PrintTo(const NoLinesCase& c, std::ostream* os) {
+  *os << c.file;
+}
 class NoLines : public ::testing::TestWithParam<NoLinesCase> {};
 
 TEST_P(NoLines, formatsWithoutLinesHaveNoneAndSayWhy) {
