@@ -159,13 +159,14 @@ struct Overlays::Impl {
     bool built = false;
   };
   Layer wire, vnormals, fnormals, lights, suspect, boundary, nm_edges, nm_vertices, flipped,
-      components, highlight;
+      components, highlight, marker;
   std::optional<FaultInstance> selected;
   // The highlight is drawn by a renderer of its own on the window's next layer, with the
   // same camera and a cleared depth buffer: over the surface even where the surface hides
   // it (a hole seen through the mesh, an edge behind a fold).
   vtkNew<vtkRenderer> top;
   long selection_generation = 0;
+  std::optional<glm::dvec3> marker_at;  // model coordinates
 
   // Polygons over the surface are drawn 1 unit nearer the eye (glPolygonOffset's factor and
   // units); the lit surface's own offset is zero, so its shader does not change. Lines and
@@ -234,6 +235,8 @@ Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
   m.nm_vertices.actor->GetProperty()->SetPointSize(7);
   m.setup(m.flipped, 0.0, 0.9, 1.0, true, false);
   m.setup(m.components, 1, 1, 1, true, true);
+  m.setup(m.marker, kMarkerRgb[0], kMarkerRgb[1], kMarkerRgb[2], false, false);
+  m.marker.actor->GetProperty()->SetLineWidth(3);
   m.setup(m.highlight, 1.0, 0.0, 1.0, false, false);
   m.highlight.actor->GetProperty()->SetLineWidth(5);
   m.highlight.actor->GetProperty()->SetPointSize(12);
@@ -256,7 +259,7 @@ Overlays::~Overlays() {
   for (Impl::Layer* l : {&impl_->wire, &impl_->vnormals, &impl_->fnormals, &impl_->lights,
                          &impl_->suspect, &impl_->boundary, &impl_->nm_edges,
                          &impl_->nm_vertices, &impl_->flipped, &impl_->components,
-                         &impl_->highlight})
+                         &impl_->highlight, &impl_->marker})
     impl_->renderer->RemoveActor(l->actor);
   impl_->top->RemoveActor(impl_->highlight.actor);
   if (vtkRenderWindow* window = impl_->top->GetRenderWindow()) window->RemoveRenderer(impl_->top);
@@ -267,6 +270,7 @@ void Overlays::set_mesh(const LoadedMesh& mesh) {
   impl_->table = face_table(mesh.mesh);
   impl_->topology.reset();
   impl_->selected.reset();
+  impl_->marker_at.reset();  // it marked a point of the mesh before
   ++impl_->mesh_generation;
 }
 
@@ -276,6 +280,14 @@ void Overlays::set_highlight(const FaultInstance* instance) {
   else
     impl_->selected.reset();
   ++impl_->selection_generation;
+}
+
+void Overlays::set_marker(std::optional<glm::dvec3> point) {
+  impl_->marker_at = point;
+}
+
+std::optional<glm::dvec3> Overlays::marker() const {
+  return impl_->marker_at;
 }
 
 std::size_t Overlays::suspect_face_count() const {
@@ -292,7 +304,7 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
   if (!have) {
     for (Impl::Layer* l : {&m.wire, &m.vnormals, &m.fnormals, &m.lights, &m.suspect,
                            &m.boundary, &m.nm_edges, &m.nm_vertices, &m.flipped, &m.components,
-                           &m.highlight})
+                           &m.highlight, &m.marker})
       l->actor->VisibilityOff();
     return;
   }
@@ -473,6 +485,21 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
       }
       m.highlight.data->SetVerts(verts);
     }
+  });
+
+  const glm::dvec3 mark = m.marker_at.value_or(glm::dvec3(0));
+  m.refresh(m.marker, m.marker_at.has_value(), with({diagonal, mark.x, mark.y, mark.z}), [&] {
+    // Arms along the world axes: whichever way the surface faces, some lie along it (drawn
+    // above it by the line offset) or stand out of it.
+    const glm::dvec3 c = glm::dvec3(model * glm::dvec4(mark, 1));
+    const double arm = kMarkerScale * diagonal;
+    Segs segs;
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::dvec3 d(0);
+      d[axis] = arm;
+      segs.push_back({c - d, c + d});
+    }
+    lines(m.marker.data, segs);
   });
 
   // Lights in world coordinates for the camera as it is now (camera lights follow it): the key

@@ -1,7 +1,7 @@
 # Unit tests (label "unit": no GL), and the commands run on real files (label "cli").
 include(GoogleTest)
 
-add_executable(meshio_tests normals_test.cpp read_test.cpp atomic_file_test.cpp)
+add_executable(meshio_tests normals_test.cpp read_test.cpp atomic_file_test.cpp file_lines_test.cpp)
 target_link_libraries(meshio_tests PRIVATE meshlit::meshio GTest::gtest_main meshlit_warnings)
 target_compile_definitions(meshio_tests PRIVATE
   MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -135,6 +135,7 @@ target_compile_definitions(app_tests PRIVATE
   MESHLIT_TORUS="${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj"
   MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHLIT_APP_DOC="${PROJECT_SOURCE_DIR}/docs/app.md"
+  MESHLIT_BINARY_PLY="${CMAKE_CURRENT_SOURCE_DIR}/data/ok_cube_binary_le.ply"
   MESHLIT_SHOT_TOP_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/app-reference-top.png")
 vtk_module_autoinit(TARGETS app_tests MODULES VTK::RenderingOpenGL2 VTK::GUISupportQt VTK::InteractionStyle)
 # Qt wants a private runtime folder; CI has none.
