@@ -20,5 +20,7 @@ int bench_normals(const BenchOptions& o);
 int bench_load(const BenchOptions& o);
 int bench_render(const BenchOptions& o);
 int bench_overlays(const BenchOptions& o);
+int bench_pipeline(const BenchOptions& o);
+int stock_shot(const std::string& ply, const std::string& out, bool stats);
 
 }  // namespace meshlit

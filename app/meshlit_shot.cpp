@@ -116,7 +116,9 @@ int main(int argc, char** argv) {
                  "write the vertex and fragment source as compiled into DIR");
   app.add_flag(
       "--stats", stats,
-      "print one JSON line of stage times (ms) on stdout: read_ms, normals_ms, shader_ms (the "
+      "print one JSON line of stage times (ms) on stdout: read_ms, context_ms (the GL "
+      "context), normals_ms, polydata_ms (VTK's arrays filled), scene_ms (the shader "
+      "assembled, uniforms), shader_ms (the "
       "first "
       "frame less a steady one: building the program), first_frame_ms, frame_ms (mean of 5 more "
       "frames), png_ms, total_ms, and image_estimate_mib (the memory the image is expected to "
@@ -201,7 +203,9 @@ int main(int argc, char** argv) {
     const Material front = resolve(Material{}, layered(from_file, scene.material));
     const Material back = resolve(front, scene.back_material);
 
+    t = Clock::now();
     OffscreenContext context(scene.width, scene.height, false, samples);
+    const double context_ms = ms_since(t);
     vtkGenericOpenGLRenderWindow* window = context.window();
     window->SetMultiSamples(samples);
     SceneView view;
@@ -218,7 +222,10 @@ int main(int argc, char** argv) {
     t = Clock::now();
     view.set_mesh(mesh, scene);
     const double normals_ms = view.stats().normals_ms;
+    const double polydata_ms = ms_since(t) - normals_ms;
+    t = Clock::now();
     view.set_scene(scene, front, back, !no_specialize);
+    const double scene_ms = ms_since(t);
     Overlays overlays(view.renderer());
     overlays.set_mesh(mesh);
     overlays.update(view, overlay_flags);
@@ -278,7 +285,10 @@ int main(int argc, char** argv) {
     const double png_ms = ms_since(t);
     if (stats)
       std::printf("%s\n", nlohmann::json{{"read_ms", read_ms},
+                                         {"context_ms", context_ms},
                                          {"normals_ms", normals_ms},
+                                         {"polydata_ms", polydata_ms},
+                                         {"scene_ms", scene_ms},
                                          {"shader_ms", std::max(0.0, first_ms - frame_ms)},
                                          {"first_frame_ms", first_ms},
                                          {"frame_ms", frame_ms},

@@ -1,0 +1,200 @@
+// meshlit-bench pipeline: start to PNG as whole processes, meshlit-shot against VTK's stock
+// pipeline doing equal work (read, normals, one frame, PNG, nothing else), alternating runs,
+// medians of wall time and of peak memory (max RSS). Then each side's stages, from one more
+// run each with its stage times printed.
+//
+// meshlit-bench stock-shot PLY OUT.png [--stats] is the stock side: vtkPLYReader,
+// vtkPolyDataNormals (point normals, no splitting, no consistency pass), the stock
+// vtkPolyDataMapper with VTK's own lighting, OSMesa through the same glue, and
+// vtkWindowToImageFilter + vtkPNGWriter, as VTK's users write it.
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <spawn.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <vtkActor.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPLYReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+#include <nlohmann/json.hpp>
+
+#include "app/bench.hpp"
+#include "app/offscreen.hpp"
+#include "meshio/generators.hpp"
+#include "meshio/normals.hpp"
+#include "meshio/write.hpp"
+
+extern char** environ;
+
+namespace meshlit {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+struct Run {
+  double wall_ms = 0;
+  double max_rss_mib = 0;
+  std::string out;  // its standard output
+};
+
+// Runs argv as a process of its own, its standard output captured; wall clock from spawn to
+// reaped, peak memory from the kernel's accounting of that child.
+Run run(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  int pipe_fd[2];
+  if (pipe(pipe_fd) != 0) throw std::runtime_error("pipe failed");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fd[1], 1);
+  posix_spawn_file_actions_addclose(&actions, pipe_fd[0]);
+  const auto t0 = Clock::now();
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + args[0]);
+  posix_spawn_file_actions_destroy(&actions);
+  close(pipe_fd[1]);
+  Run r;
+  char buf[4096];
+  for (ssize_t n; (n = read(pipe_fd[0], buf, sizeof buf)) > 0;) r.out.append(buf, std::size_t(n));
+  close(pipe_fd[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  r.wall_ms = ms_since(t0);
+  r.max_rss_mib = double(usage.ru_maxrss) / 1024.0;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(args[0] + " failed on " + args[1]);
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int stock_shot(const std::string& ply, const std::string& out, bool stats) {
+  const auto start = Clock::now();
+  auto t = Clock::now();
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(ply.c_str());
+  reader->Update();
+  const double read_ms = ms_since(t);
+  t = Clock::now();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(reader->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  normals->Update();
+  const double normals_ms = ms_since(t);
+  t = Clock::now();
+  OffscreenContext context(800, 600);
+  vtkGenericOpenGLRenderWindow* window = context.window();
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetDiffuseColor(0.8, 0.8, 0.8);
+  renderer->AddActor(actor);
+  renderer->ResetCamera();
+  const double context_ms = ms_since(t);
+  t = Clock::now();
+  window->Render();
+  const double first_ms = ms_since(t);
+  t = Clock::now();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  png->SetFileName(out.c_str());
+  png->Write();
+  const double png_ms = ms_since(t);
+  if (stats)
+    std::printf("%s\n", nlohmann::json{{"read_ms", read_ms},
+                                       {"normals_ms", normals_ms},
+                                       {"context_ms", context_ms},
+                                       {"first_frame_ms", first_ms},
+                                       {"png_ms", png_ms},
+                                       {"total_ms", ms_since(start)}}
+                            .dump()
+                            .c_str());
+  return 0;
+}
+
+int bench_pipeline(const BenchOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  const std::string shot = (self.parent_path() / "meshlit-shot").string();
+  const std::string dir = o.dir.empty() ? "/tmp" : o.dir;
+  std::printf(
+      "start to PNG, whole processes, 800x600, no multisampling; medians of %d alternating runs\n"
+      "%-8s %12s %12s %7s %12s %12s %7s\n",
+      o.runs, "faces", "meshlit ms", "stock ms", "ratio", "meshlit MiB", "stock MiB", "ratio");
+  for (std::size_t faces : {std::size_t(20000), o.faces}) {
+    const int res = resolution_for_faces(Surface::torus, faces);
+    const LoadedMesh mesh = as_loaded(make_surface({Surface::torus, res, false, 1}).mesh, "torus");
+    const std::string tag = std::to_string(mesh.mesh.n_faces() / 1000) + "k";
+    const std::string ply = dir + "/meshlit-bench-pipeline-" + tag + ".ply";
+    write_mesh_file(ply, mesh, face_table(mesh.mesh), nullptr);  // binary, no normals
+    const std::vector<std::string> ours = {shot, ply, "--size", "800x600", "-o",
+                                           dir + "/meshlit-bench-pipeline-meshlit.png"};
+    const std::vector<std::string> stock = {self.string(), "stock-shot", ply,
+                                            dir + "/meshlit-bench-pipeline-stock.png"};
+    run(ours);  // the files into the page cache, the libraries too
+    run(stock);
+    std::vector<double> ow, sw, orss, srss;
+    for (int k = 0; k < o.runs; ++k) {
+      const Run a = run(ours), b = run(stock);
+      ow.push_back(a.wall_ms);
+      orss.push_back(a.max_rss_mib);
+      sw.push_back(b.wall_ms);
+      srss.push_back(b.max_rss_mib);
+    }
+    const double mo = median(ow), ms = median(sw), ro = median(orss), rs = median(srss);
+    std::printf("%-8s %12.1f %12.1f %7.2f %12.1f %12.1f %7.2f\n", tag.c_str(), mo, ms, mo / ms,
+                ro, rs, ro / rs);
+    std::vector<std::string> ours_stats = ours, stock_stats = stock;
+    ours_stats.push_back("--stats");
+    stock_stats.push_back("--stats");
+    std::printf("  stages, meshlit-shot --stats: %s", run(ours_stats).out.c_str());
+    std::printf("  stages, stock-shot --stats:   %s", run(stock_stats).out.c_str());
+    if (o.json)
+      std::printf("%s\n", nlohmann::json{{"bench", "pipeline"},
+                                         {"faces", mesh.mesh.n_faces()},
+                                         {"meshlit_ms", mo},
+                                         {"stock_ms", ms},
+                                         {"meshlit_max_rss_mib", ro},
+                                         {"stock_max_rss_mib", rs}}
+                              .dump()
+                              .c_str());
+  }
+  return 0;
+}
+
+}  // namespace meshlit
