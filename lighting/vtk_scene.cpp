@@ -10,7 +10,9 @@
 #include <vtkCell.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
@@ -278,21 +280,28 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   impl_->stats.normals_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
+  // VTK's arrays are filled through their raw pointers and the triangles handed over whole
+  // (offsets and connectivity), not point by point and cell by cell: at 1M faces that was
+  // most of the 70 ms between the normals and the first frame. Points stay double: VTK shifts
+  // and scales them before it drops to single precision, which keeps a mesh far from the
+  // origin steady.
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
   vtkNew<vtkFloatArray> normals;
   normals->SetNumberOfComponents(3);
   normals->SetName("Normals");
-  vtkNew<vtkCellArray> tris;
   const std::size_t nc = table.corner_vertex.size();
   std::vector<vtkIdType> render_vertex(nc);
   vtkNew<vtkFloatArray> offsets;  // flat: corner to centroid
   offsets->SetNumberOfComponents(3);
   offsets->SetName("meshlitCentroidOffset");
   if (per_corner) {
-    points->SetNumberOfPoints(vtkIdType(nc));
+    xyz->SetNumberOfTuples(vtkIdType(nc));
     normals->SetNumberOfTuples(vtkIdType(nc));
     offsets->SetNumberOfTuples(vtkIdType(nc));
+    double* pp = xyz->GetPointer(0);
+    float* np = normals->GetPointer(0);
+    float* op = offsets->GetPointer(0);
     for (std::size_t face = 0; face < table.face_count(); ++face) {
       Vec3d centroid(0);
       const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
@@ -301,11 +310,13 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
       centroid = table.points[table.corner_vertex[b]] + centroid / double(e - b);
       for (std::uint32_t c = b; c < e; ++c) {
         const Vec3d& p = table.points[table.corner_vertex[c]];
-        points->SetPoint(vtkIdType(c), &p[0]);
         const Vec3d d = centroid - p;
-        offsets->SetTuple3(vtkIdType(c), d[0], d[1], d[2]);
         const Vec3d nn = from_file ? lm.file_corner_normals[c] : n.face[face];
-        normals->SetTuple3(vtkIdType(c), nn[0], nn[1], nn[2]);
+        for (int k = 0; k < 3; ++k) {
+          pp[3 * c + k] = p[k];
+          op[3 * c + k] = float(d[k]);
+          np[3 * c + k] = float(nn[k]);
+        }
         render_vertex[c] = vtkIdType(c);
       }
     }
@@ -314,27 +325,48 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
                                                  vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   } else {
     const std::size_t slots = n.vertex.size();
-    points->SetNumberOfPoints(vtkIdType(slots));
+    xyz->SetNumberOfTuples(vtkIdType(slots));
     normals->SetNumberOfTuples(vtkIdType(slots));
+    double* pp = xyz->GetPointer(0);
+    float* np = normals->GetPointer(0);
     for (std::size_t s = 0; s < slots; ++s) {
       const std::size_t v = n.slot_vertex.empty() ? s : n.slot_vertex[s];
-      points->SetPoint(vtkIdType(s), &table.points[v][0]);
-      normals->SetTuple3(vtkIdType(s), n.vertex[s][0], n.vertex[s][1], n.vertex[s][2]);
+      for (int k = 0; k < 3; ++k) {
+        pp[3 * s + k] = table.points[v][k];
+        np[3 * s + k] = float(n.vertex[s][k]);
+      }
     }
     for (std::size_t c = 0; c < nc; ++c) render_vertex[c] = vtkIdType(n.slot_of_corner(table, c));
   }
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
   // Polygons as fans from their first vertex, as the contract has every renderer split them.
   std::vector<std::uint32_t>& first = impl_->face_first_triangle;
   first.assign(1, 0);
   first.reserve(table.face_count() + 1);
+  std::size_t triangles = 0;
+  for (std::size_t face = 0; face < table.face_count(); ++face) {
+    triangles += table.face_start[face + 1] - table.face_start[face] - 2;
+    first.push_back(std::uint32_t(triangles));
+  }
+  vtkNew<vtkIdTypeArray> cell_offsets, connectivity;
+  cell_offsets->SetNumberOfValues(vtkIdType(triangles + 1));
+  connectivity->SetNumberOfValues(vtkIdType(3 * triangles));
+  vtkIdType* off = cell_offsets->GetPointer(0);
+  vtkIdType* con = connectivity->GetPointer(0);
+  std::size_t t = 0;
   for (std::size_t face = 0; face < table.face_count(); ++face) {
     const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
-    first.push_back(first.back() + (e - b) - 2);
-    for (std::uint32_t c = b + 1; c + 1 < e; ++c) {
-      const vtkIdType ids[3] = {render_vertex[b], render_vertex[c], render_vertex[c + 1]};
-      tris->InsertNextCell(3, ids);
+    for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++t) {
+      off[t] = vtkIdType(3 * t);
+      con[3 * t] = render_vertex[b];
+      con[3 * t + 1] = render_vertex[c];
+      con[3 * t + 2] = render_vertex[c + 1];
     }
   }
+  off[triangles] = vtkIdType(3 * triangles);
+  vtkNew<vtkCellArray> tris;
+  tris->SetData(cell_offsets, connectivity);
   impl_->mesh_path = lm.path;
   ++impl_->mesh_generation;
   impl_->polydata->SetPoints(points);
