@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +27,8 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkPLYReader.h>
+#include <vtkPNGReader.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkPNGWriter.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
@@ -44,6 +48,7 @@ extern char** environ;
 namespace meshlit {
 namespace {
 
+namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
@@ -91,6 +96,85 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The floor of each stage, for docs/performance.md: what it could cost at the least.
+void floors(const std::string& ply, const std::string& png_in, int runs) {
+  auto best = [&](auto&& f) {
+    double b = 1e300;
+    for (int k = 0; k < runs; ++k) {
+      const auto t0 = Clock::now();
+      f();
+      b = std::min(b, ms_since(t0));
+    }
+    return b;
+  };
+  std::string bytes;
+  const double read_ms = best([&] {
+    std::FILE* f = std::fopen(ply.c_str(), "rb");
+    bytes.assign(std::size_t(fs::file_size(ply)), '\0');
+    if (std::fread(bytes.data(), 1, bytes.size(), f) != bytes.size()) throw std::runtime_error(ply);
+    std::fclose(f);
+  });
+  // The PLY meshlit-bench writes: double x, y, z, then a uchar count and uint indices a face.
+  std::size_t nv = 0, nf = 0;
+  std::sscanf(bytes.c_str() + bytes.find("element vertex"), "element vertex %zu", &nv);
+  std::sscanf(bytes.c_str() + bytes.find("element face"), "element face %zu", &nf);
+  const std::size_t body = bytes.find("end_header\n") + 11;
+  std::vector<float> xyz(3 * nv);
+  std::vector<std::uint32_t> tri(3 * nf);
+  const double parse_ms = best([&] {
+    const char* p = bytes.data() + body;
+    for (std::size_t i = 0; i < 3 * nv; ++i, p += 8) {
+      double d;
+      std::memcpy(&d, p, 8);
+      xyz[i] = float(d);
+    }
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (std::uint8_t(*p) != 3) throw std::runtime_error("not a triangle");
+      std::memcpy(&tri[3 * f], p + 1, 12);
+      p += 13;
+    }
+  });
+  std::vector<float> normal(3 * nv);
+  const double normals_ms = best([&] {  // unnormalized face normals summed, then normalized
+    std::fill(normal.begin(), normal.end(), 0.f);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const float* a = &xyz[3 * tri[3 * f]];
+      const float* b = &xyz[3 * tri[3 * f + 1]];
+      const float* c = &xyz[3 * tri[3 * f + 2]];
+      const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const float v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const float n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                          u[0] * v[1] - u[1] * v[0]};
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) normal[3 * tri[3 * f + k] + j] += n[j];
+    }
+    for (std::size_t i = 0; i < nv; ++i) {
+      float* n = &normal[3 * i];
+      const float l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (l > 0)
+        for (int j = 0; j < 3; ++j) n[j] /= l;
+    }
+  });
+  std::printf("  floors: file read %.1f ms, bare parse %.1f ms, flat normals loop %.1f ms\n",
+              read_ms, parse_ms, normals_ms);
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png_in.c_str());
+  reader->Update();
+  std::printf("  PNG encode of the 800x600 render, by zlib level:");
+  for (int level = 0; level <= 9; ++level) {
+    std::size_t size = 0;
+    const double ms = best([&] {
+      vtkNew<vtkPNGWriter> w;
+      w->WriteToMemoryOn();
+      w->SetCompressionLevel(level);
+      w->SetInputData(reader->GetOutput());
+      w->Write();
+      size = std::size_t(w->GetResult()->GetNumberOfTuples());
+    });
+    std::printf(" %d: %.1f ms %.0f KB%s", level, ms, size / 1024.0, level < 9 ? "," : "\n");
+  }
 }
 
 }  // namespace
@@ -148,7 +232,6 @@ int stock_shot(const std::string& ply, const std::string& out, bool stats) {
 }
 
 int bench_pipeline(const BenchOptions& o) {
-  namespace fs = std::filesystem;
   const fs::path self = fs::read_symlink("/proc/self/exe");
   const std::string shot = (self.parent_path() / "meshlit-shot").string();
   const std::string dir = o.dir.empty() ? "/tmp" : o.dir;
@@ -184,6 +267,7 @@ int bench_pipeline(const BenchOptions& o) {
     stock_stats.push_back("--stats");
     std::printf("  stages, meshlit-shot --stats: %s", run(ours_stats).out.c_str());
     std::printf("  stages, stock-shot --stats:   %s", run(stock_stats).out.c_str());
+    floors(ply, dir + "/meshlit-bench-pipeline-meshlit.png", o.runs);
     if (o.json)
       std::printf("%s\n", nlohmann::json{{"bench", "pipeline"},
                                          {"faces", mesh.mesh.n_faces()},
