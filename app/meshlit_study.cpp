@@ -3,6 +3,7 @@
 // progress, and writes the CSV, the plots (VTK's charts offscreen), the heat maps and the report.
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <vtkAxis.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
@@ -156,50 +158,68 @@ void heat_map(const std::string& path, const std::vector<double>& err, int w, in
   write_image(im, path);  // whole or not at all, every write checked
 }
 
-// ---- plot: error against time, with the Pareto front (no choice both faster and more exact)
+// ---- plots: error against time, one series per choice (its points are its resolutions), a
+// legend keyed by colour and marker, and the Pareto front (no point both faster and more exact)
 
-void plot(const std::string& path, const std::string& title, const std::vector<StudyRow>& rows,
-          const std::string& metric) {
-  std::vector<std::pair<double, double>> pts;  // ms, error
-  for (const StudyRow& r : rows)
-    if (r.metric == metric && r.ms > 0) pts.push_back({r.ms, std::max(r.value, 1e-6)});
-  if (pts.empty()) return;
-  std::sort(pts.begin(), pts.end());
-  std::vector<std::pair<double, double>> front;
-  double best = 1e300;
-  for (const auto& p : pts)
-    if (p.second < best) {
-      best = p.second;
-      front.push_back(p);
-    }
-  OffscreenContext context(640, 480);
+struct Series {
+  std::string label;
+  int marker = vtkPlotPoints::CIRCLE;
+  std::array<unsigned char, 3> colour{0, 0, 0};
+  std::vector<std::pair<double, double>> points;  // ms, error
+};
+
+vtkSmartPointer<vtkTable> xy_table(const std::vector<std::pair<double, double>>& v,
+                                   const std::string& y_name) {
+  vtkNew<vtkTable> t;
+  vtkNew<vtkFloatArray> x, y;
+  x->SetName("time (ms)");
+  y->SetName(y_name.c_str());  // the legend's label
+  for (const auto& [a, b] : v) {
+    x->InsertNextValue(float(a));
+    y->InsertNextValue(float(b));
+  }
+  t->AddColumn(x);
+  t->AddColumn(y);
+  return vtkSmartPointer<vtkTable>(t.Get());
+}
+
+void plot(const std::string& path, const std::string& title, std::vector<Series> series,
+          const std::string& y_title) {
+  std::vector<std::pair<double, double>> all;
+  for (Series& s : series) {
+    std::sort(s.points.begin(), s.points.end());
+    all.insert(all.end(), s.points.begin(), s.points.end());
+  }
+  if (all.empty()) return;
+  const auto front = pareto_front(all);
+  OffscreenContext context(1000, 640);
   vtkNew<vtkContextView> view;
   view->SetRenderWindow(context.window());
   vtkNew<vtkChartXY> chart;
   view->GetScene()->AddItem(chart);
   chart->SetTitle(title.c_str());
-  auto table = [](const std::vector<std::pair<double, double>>& v) {
-    vtkNew<vtkTable> t;
-    vtkNew<vtkFloatArray> x, y;
-    x->SetName("time (ms)");
-    y->SetName("error");
-    for (const auto& [a, b] : v) {
-      x->InsertNextValue(float(a));
-      y->InsertNextValue(float(b));
-    }
-    t->AddColumn(x);
-    t->AddColumn(y);
-    return vtkSmartPointer<vtkTable>(t.Get());
-  };
-  const auto all = table(pts), pf = table(front);
-  vtkPlot* p = chart->AddPlot(vtkChart::POINTS);
-  p->SetInputData(all, 0, 1);
+  chart->GetTitleProperties()->SetFontSize(15);
+  // The front first, wide and pale, so that the markers on it stay readable.
   vtkPlot* l = chart->AddPlot(vtkChart::LINE);
-  l->SetInputData(pf, 0, 1);
-  l->SetColor(220, 40, 40, 255);
-  l->SetWidth(2);
+  l->SetInputData(xy_table(front, "Pareto front (nothing faster is more exact)"), 0, 1);
+  l->SetColor(255, 170, 170, 255);
+  l->SetWidth(7);
+  for (const Series& s : series) {
+    if (s.points.empty()) continue;
+    auto* p = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
+    p->SetInputData(xy_table(s.points, s.label), 0, 1);
+    p->SetColor(s.colour[0], s.colour[1], s.colour[2], 255);
+    p->SetWidth(1);
+    p->SetMarkerStyle(s.marker);
+    p->SetMarkerSize(9);
+  }
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetInline(false);  // beside the plot: the points stay uncovered
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetLegend()->SetLabelSize(11);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("time (ms)");
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle(metric.c_str());
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(y_title.c_str());
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   view->GetRenderer()->SetBackground(1, 1, 1);
@@ -208,6 +228,65 @@ void plot(const std::string& path, const std::string& title, const std::vector<S
   view->GetRenderWindow()
       ->Render();  // the first frame lays the chart out, the second draws the plots in it
   write_image(view->GetRenderWindow(), path);
+}
+
+// Colour by one part of the choice, marker by the rest, so that a family reads at a glance.
+std::array<unsigned char, 3> colour_of(const std::string& key) {
+  static const std::map<std::string, std::array<unsigned char, 3>> c = {
+      {"uniform", {31, 119, 180}},   {"area", {255, 127, 14}},   {"angle", {44, 160, 44}},
+      {"max", {148, 103, 189}},      {"flat", {31, 119, 180}},   {"gouraud", {255, 127, 14}},
+      {"phong", {44, 160, 44}},      {"OpenMesh update_normals", {127, 127, 127}},
+      {"vtkPolyDataNormals", {0, 0, 0}}, {"cpu", {140, 86, 75}}, {"phong highlight", {214, 39, 40}}};
+  const auto it = c.find(key);
+  return it == c.end() ? std::array<unsigned char, 3>{0, 0, 0} : it->second;
+}
+
+std::vector<Series> normals_series(const std::vector<StudyRow>& rows, const std::string& metric) {
+  std::map<std::string, Series> by;
+  for (const StudyRow& r : rows) {
+    if (r.metric != metric || !(r.ms > 0)) continue;
+    Series& s = by[r.choice];
+    if (s.label.empty()) {
+      const ChoiceColumns c = choice_columns(r.study, r.choice);
+      s.label = r.choice.rfind("peer:", 0) == 0 ? c.implementation : r.choice;
+      s.colour = colour_of(c.weighting.empty() ? c.implementation : c.weighting);
+      s.marker = c.implementation != "meshlit" ? vtkPlotPoints::DIAMOND
+                 : c.crease != "off"          ? vtkPlotPoints::DIAMOND
+                 : c.face == "cross"          ? (c.precision == "float" ? vtkPlotPoints::CROSS
+                                                                        : vtkPlotPoints::SQUARE)
+                 : c.precision == "float"     ? vtkPlotPoints::PLUS
+                                              : vtkPlotPoints::CIRCLE;
+    }
+    s.points.push_back({r.ms, std::max(r.value, 1e-6)});
+  }
+  std::vector<Series> out;
+  for (auto& [k, s] : by) out.push_back(std::move(s));
+  return out;
+}
+
+std::vector<Series> image_series(const std::vector<StudyRow>& rows, const std::string& metric) {
+  std::map<std::string, Series> by;
+  for (const StudyRow& r : rows) {
+    if (r.metric != metric || !(r.ms > 0)) continue;
+    Series& s = by[r.choice];
+    if (s.label.empty()) {
+      const ChoiceColumns c = choice_columns(r.study, r.choice);
+      s.label = c.shading + " shading, " + c.highlight + " highlight" +
+                (c.implementation == "meshlit" ? "" : ", lighting on the cpu");
+      s.colour = colour_of(c.implementation != "meshlit" ? "cpu"
+                           : c.highlight == "phong"      ? "phong highlight"
+                                                         : c.shading);
+      s.marker = c.shading == "flat"      ? vtkPlotPoints::SQUARE
+                 : c.shading == "gouraud" ? (c.implementation == "meshlit" ? vtkPlotPoints::CIRCLE
+                                                                           : vtkPlotPoints::PLUS)
+                 : c.highlight == "phong" ? vtkPlotPoints::CROSS
+                                          : vtkPlotPoints::DIAMOND;
+    }
+    s.points.push_back({r.ms, std::max(r.value, 1e-6)});
+  }
+  std::vector<Series> out;
+  for (auto& [k, s] : by) out.push_back(std::move(s));
+  return out;
 }
 
 }  // namespace
@@ -235,6 +314,7 @@ int main(int argc, char** argv) {
     options.quick = quick;
     options.progress = [&](const std::string& what) { progress.step(what); };
     study_normals(options, rows);
+    study_robustness(options, rows);
     std::vector<HeatMap> heat;
     study_images(
         options,
@@ -244,28 +324,20 @@ int main(int argc, char** argv) {
         rows, heat);
     for (const HeatMap& h : heat)
       heat_map(out + "/heat-" + h.name + ".png", h.error, h.width, h.height);
-    {
-      std::ostringstream csv;
-      csv << "study,choice,subject,faces,metric,value,ms\n";
-      char v[64], t[64];
-      for (const StudyRow& r : rows) {
-        std::snprintf(v, sizeof v, "%.6g", r.value);
-        std::snprintf(t, sizeof t, "%.6g", r.ms);
-        csv << r.study << "," << r.choice << "," << r.subject << "," << r.resolution << ","
-            << r.metric << "," << v << "," << t << "\n";
-      }
-      write_file_atomically(out + "/study.csv", csv.str());
-    }
+    write_file_atomically(out + "/study.csv", study_csv(rows));
     std::vector<StudyRow> normals_torus, image_hl;
     for (const StudyRow& r : rows) {
       if (r.study == "normals" && r.subject == "torus irregular") normals_torus.push_back(r);
       if (r.study == "image tight highlight") image_hl.push_back(r);
     }
     plot(out + "/pareto-normals.png",
-         "vertex normals, irregular torus: mean error (deg) against time", normals_torus,
-         "mean_deg");
+         "Vertex normals of the irregular torus: mean error against time\n(each choice's points "
+         "are its resolutions, coarse to fine)",
+         normals_series(normals_torus, "mean_deg"), "mean error (degrees)");
     plot(out + "/pareto-images.png",
-         "images, tight highlight: mean error (8-bit) against frame time", image_hl, "mean_err");
+         "Images of the tight highlight: mean error against frame time\n(each choice's points "
+         "are its resolutions, coarse to fine)",
+         image_series(image_hl, "mean_err"), "mean error (8-bit units, largest channel)");
     const double total_s = ms_since(start) / 1000;
     if (!report.empty()) {
       const std::string command = std::string("meshlit-study") + (quick ? " --quick" : "") +
