@@ -12,7 +12,7 @@ gtest_discover_tests(meshio_tests TEST_FILTER "LargeInput.*" PROPERTIES LABELS u
 # Inspection measures and --orient (docs/inspection.md).
 target_sources(meshio_tests PRIVATE inspect_test.cpp)
 
-add_executable(lighting_tests scene_test.cpp model_test.cpp camera_unit_test.cpp)
+add_executable(lighting_tests scene_test.cpp model_test.cpp camera_unit_test.cpp study_test.cpp)
 target_link_libraries(lighting_tests PRIVATE meshlit::lighting GTest::gtest_main meshlit_warnings)
 # docs/scene.schema.json against the scene reader (keys, defaults, examples), and against data/scenes.
 target_sources(lighting_tests PRIVATE schema_agreement_test.cpp)
@@ -163,8 +163,9 @@ set_tests_properties(app_orientAndSamplesFlags app_badSamples PROPERTIES LABELS 
 add_test(NAME app_noDisplay COMMAND ${expect} 4 "no X display" env -u DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:meshlit> data.obj)
 set_tests_properties(app_noDisplay PROPERTIES LABELS app)
 
-# The accuracy study, quick: every stage runs and writes its outputs.
-add_test(NAME study_quick COMMAND sh -c "rm -rf ${out}/study && env -u DISPLAY $<TARGET_FILE:meshlit-study> --quick --out ${out}/study --report ${out}/study/accuracy.md && test -s ${out}/study/study.csv && test -s ${out}/study/pareto-images.png && test -s ${out}/study/heat-tight-highlight-gouraud.png && grep -q 'In plain words' ${out}/study/accuracy.md && grep -q '4 samples' ${out}/study/accuracy.md")
+# The accuracy study, quick: every stage runs and writes its outputs, the CSV in its columns,
+# the report with its robustness tables and its 'which setting when' table.
+add_test(NAME study_quick COMMAND sh -c "rm -rf ${out}/study && env -u DISPLAY $<TARGET_FILE:meshlit-study> --quick --out ${out}/study --report ${out}/study/accuracy.md && test -s ${out}/study/study.csv && test -s ${out}/study/pareto-images.png && test -s ${out}/study/heat-tight-highlight-gouraud.png && grep -q 'In plain words' ${out}/study/accuracy.md && grep -q '4 samples' ${out}/study/accuracy.md && head -1 ${out}/study/study.csv | grep -qx 'study,shading,highlight,face,weighting,precision,crease,samples,implementation,subject,faces,metric,value,ms' && grep -q '^robustness,,,cross,,float,,,naive,non-planar quad at 1e+30,' ${out}/study/study.csv && grep -q '^image tight highlight,phong,phong,newell,' ${out}/study/study.csv && grep -q '^## What robustness costs' ${out}/study/accuracy.md && grep -q '^| non-planar quad at 1e-200 |' ${out}/study/accuracy.md && grep -q '^## Which setting when' ${out}/study/accuracy.md && grep -q '^| tight highlights |' ${out}/study/accuracy.md")
 set_tests_properties(study_quick PROPERTIES LABELS "cli;osmesa" TIMEOUT 120)
 
 # docs/bad-input.md is generated from tests/data/ by the commands themselves: it must not drift.
