@@ -165,7 +165,7 @@ struct Series {
   std::string label;
   int marker = vtkPlotPoints::CIRCLE;
   std::array<unsigned char, 3> colour{0, 0, 0};
-  std::vector<std::pair<double, double>> points;  // ms, error
+  std::vector<std::pair<double, double>> points;  // ms, error; coarse to fine
 };
 
 vtkSmartPointer<vtkTable> xy_table(const std::vector<std::pair<double, double>>& v,
@@ -186,10 +186,9 @@ vtkSmartPointer<vtkTable> xy_table(const std::vector<std::pair<double, double>>&
 void plot(const std::string& path, const std::string& title, std::vector<Series> series,
           const std::string& y_title) {
   std::vector<std::pair<double, double>> all;
-  for (Series& s : series) {
-    std::sort(s.points.begin(), s.points.end());
-    all.insert(all.end(), s.points.begin(), s.points.end());
-  }
+  // A series' line joins its resolutions coarse to fine (the rows' order), not by time: a
+  // frame time can fall with more faces by the machine's noise.
+  for (const Series& s : series) all.insert(all.end(), s.points.begin(), s.points.end());
   if (all.empty()) return;
   const auto front = pareto_front(all);
   OffscreenContext context(1000, 640);
