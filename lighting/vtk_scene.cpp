@@ -643,6 +643,9 @@ void write_image(vtkImageData* image, const std::string& path) {
   vtkSmartPointer<vtkImageWriter> writer;
   if (ext == "png") {
     auto png = vtkSmartPointer<vtkPNGWriter>::New();
+    // zlib level 2, not VTK's 5: an 800x600 render encodes in 9.5 ms instead of 12.8 ms for
+    // 57 KB instead of 42 KB (meshlit-bench pipeline prints every level; docs/performance.md).
+    png->SetCompressionLevel(2);
     png->WriteToMemoryOn();
     png->SetInputData(image);
     png->Write();
