@@ -167,6 +167,7 @@ struct Overlays::Impl {
   vtkNew<vtkRenderer> top;
   long selection_generation = 0;
   std::optional<glm::dvec3> marker_at;  // model coordinates
+  bool table_built = false;
 
   // Polygons over the surface are drawn 1 unit nearer the eye (glPolygonOffset's factor and
   // units); the lit surface's own offset is zero, so its shader does not change. Lines and
@@ -267,7 +268,8 @@ Overlays::~Overlays() {
 
 void Overlays::set_mesh(const LoadedMesh& mesh) {
   impl_->mesh = &mesh;
-  impl_->table = face_table(mesh.mesh);
+  impl_->table = FaceTable{};  // built when a layer is first shown
+  impl_->table_built = false;
   impl_->topology.reset();
   impl_->selected.reset();
   impl_->marker_at.reset();  // it marked a point of the mesh before
@@ -300,7 +302,11 @@ int Overlays::rebuilds() const {
 
 void Overlays::update(const SceneView& view, const OverlayFlags& f) {
   Impl& m = *impl_;
-  const bool have = m.mesh != nullptr;
+  const bool any = f.wireframe || f.vertex_normals || f.face_normals || f.lights ||
+                   f.suspect_faces || f.boundary || f.non_manifold || f.flipped ||
+                   f.components || m.selected || m.marker_at;
+  // Nothing shown: no work at all (meshlit-shot without --show builds no table, no bounds).
+  const bool have = m.mesh != nullptr && any;
   if (!have) {
     for (Impl::Layer* l : {&m.wire, &m.vnormals, &m.fnormals, &m.lights, &m.suspect,
                            &m.boundary, &m.nm_edges, &m.nm_vertices, &m.flipped, &m.components,
@@ -311,6 +317,10 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
   const glm::dmat4 model = view.model();
   const glm::dmat3 nm = normal_matrix(model);
   auto world = [&](const Vec3d& p) { return glm::dvec3(model * glm::dvec4(p[0], p[1], p[2], 1)); };
+  if (!m.table_built) {
+    m.table = face_table(m.mesh->mesh);
+    m.table_built = true;
+  }
   const FaceTable& t = m.table;
   // What every layer depends on: the mesh and where the model matrix puts it.
   std::vector<double> base{double(m.mesh_generation)};
