@@ -26,6 +26,11 @@ class OffscreenContext {
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
+  // A new width x height buffer for the same context (and its window): a batch keeps one
+  // context, and with it VTK's compiled shader programs, across images of different sizes.
+  // The same memory check as the constructor; a no-op at the current size.
+  void resize(int width, int height, int samples = 0);
+
   // A VTK window drawing into this context (created on first use, owned here).
   vtkGenericOpenGLRenderWindow* window();
   std::string gl_version() const;

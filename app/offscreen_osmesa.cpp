@@ -59,6 +59,20 @@ double image_memory_bytes(int width, int height, int samples) {
   return (samples > 1 ? 71.0 : 47.0) * double(width) * double(height);
 }
 
+namespace {
+
+void check_memory(int width, int height, int samples) {
+  const double need = image_memory_bytes(width, height, samples);
+  const std::size_t have = available_memory();
+  if (have > 0 && need > 0.8 * double(have))
+    throw RenderError("a " + std::to_string(width) + "x" + std::to_string(height) + " image" +
+                      (samples > 1 ? " with " + std::to_string(samples) + " samples" : "") +
+                      " needs about " + std::to_string(std::size_t(need / (1 << 20))) +
+                      " MiB; " + std::to_string(have >> 20) + " MiB are available");
+}
+
+}  // namespace
+
 OffscreenContext::OffscreenContext(int width, int height, bool compatibility, int samples)
     : impl_(std::make_unique<Impl>()) {
   // clang-format off
@@ -68,13 +82,7 @@ OffscreenContext::OffscreenContext(int width, int height, bool compatibility, in
   const int compat[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                         OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
   // clang-format on
-  const double need = image_memory_bytes(width, height, samples);
-  const std::size_t have = available_memory();
-  if (have > 0 && need > 0.8 * double(have))
-    throw RenderError("a " + std::to_string(width) + "x" + std::to_string(height) + " image" +
-                      (samples > 1 ? " with " + std::to_string(samples) + " samples" : "") +
-                      " needs about " + std::to_string(std::size_t(need / (1 << 20))) +
-                      " MiB; " + std::to_string(have >> 20) + " MiB are available");
+  check_memory(width, height, samples);
   impl_->context = OSMesaCreateContextAttribs(compatibility ? compat : core, nullptr);
   if (!impl_->context)
     throw RenderError(compatibility ? "OSMesa could not create a compatibility-profile context"
@@ -84,6 +92,19 @@ OffscreenContext::OffscreenContext(int width, int height, bool compatibility, in
   impl_->buffer.resize(std::size_t(width) * std::size_t(height) * 4);
   if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height))
     throw RenderError("OSMesa could not make its context current");
+}
+
+void OffscreenContext::resize(int width, int height, int samples) {
+  if (width == impl_->width && height == impl_->height) return;
+  check_memory(width, height, samples);
+  std::vector<unsigned char> buffer(std::size_t(width) * std::size_t(height) * 4);
+  if (!OSMesaMakeCurrent(impl_->context, buffer.data(), GL_UNSIGNED_BYTE, width, height))
+    throw RenderError("OSMesa could not make its context current at " + std::to_string(width) +
+                      "x" + std::to_string(height));
+  impl_->buffer.swap(buffer);  // the old buffer is no longer OSMesa's
+  impl_->width = width;
+  impl_->height = height;
+  if (impl_->window) impl_->window->SetSize(width, height);
 }
 
 OffscreenContext::~OffscreenContext() {

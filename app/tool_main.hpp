@@ -50,6 +50,29 @@ inline CLI::Validator finite_range(double lo, double hi) {
       "[" + CLI::detail::to_string(lo) + " - " + CLI::detail::to_string(hi) + "]");
 }
 
+// Runs `body` and turns what it throws into the one line and the exit code above. Also what
+// meshlit-shot --batch runs each item through, so that an item fails with the same line a
+// single call prints. Each line goes out in one write, whole beside other processes' lines
+// (meshlit-shot --jobs' workers share the terminal).
+template <class Body>
+int report_errors(const std::string& name, Body body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::cerr << (name + ": " + e.what() + "\n");
+    return kExitBadInput;
+  } catch (const RenderError& e) {
+    std::cerr << (name + ": rendering failed: " + e.what() + "\n");
+    return kExitRenderFailed;
+  } catch (const OutputError& e) {
+    std::cerr << (name + ": " + e.what() + "\n");
+    return kExitOther;
+  } catch (const std::exception& e) {
+    std::cerr << (name + ": " + e.what() + "\n");
+    return kExitOther;
+  }
+}
+
 template <class Body>
 int tool_main(CLI::App& app, int argc, char** argv, Body body) {
   const std::string name = app.get_name();
@@ -62,21 +85,7 @@ int tool_main(CLI::App& app, int argc, char** argv, Body body) {
     std::cerr << name << ": " << e.what() << " (see --help)\n";
     return kExitUsage;
   }
-  try {
-    return body();
-  } catch (const InputError& e) {
-    std::cerr << name << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const RenderError& e) {
-    std::cerr << name << ": rendering failed: " << e.what() << "\n";
-    return kExitRenderFailed;
-  } catch (const OutputError& e) {
-    std::cerr << name << ": " << e.what() << "\n";
-    return kExitOther;
-  } catch (const std::exception& e) {
-    std::cerr << name << ": " << e.what() << "\n";
-    return kExitOther;
-  }
+  return report_errors(name, body);
 }
 
 }  // namespace meshlit

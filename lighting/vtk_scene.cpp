@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -78,6 +79,7 @@ struct SceneView::Impl {
   glm::dmat4 model{1};
   ViewStats stats;
   vtkShaderProgram* last_program = nullptr;
+  std::set<vtkShaderProgram*> programs_seen;
   std::string vs, fs;
   std::vector<std::string> uniforms;
   bool cpu = false;
@@ -126,7 +128,9 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   if (p != last_program) {
     // A program VTK (re)built: keep its source as compiled, and what stayed active.
     last_program = p;
-    ++stats.program_builds;
+    // VTK's shader cache hands back a program it compiled before when a plan returns (a
+    // batch's items alternating two plans): that is a reuse, not a build.
+    if (programs_seen.insert(p).second) ++stats.program_builds;
     vs = p->GetVertexShader() ? p->GetVertexShader()->GetSource() : "";
     fs = p->GetFragmentShader() ? p->GetFragmentShader()->GetSource() : "";
     uniforms.clear();
@@ -312,6 +316,10 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     impl_->mapper->MapDataArrayToVertexAttribute("meshlitCentroidOffset", "meshlitCentroidOffset",
                                                  vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   } else {
+    // A view kept across meshes (meshlit-shot --batch, the app) drops a flat mesh's offsets:
+    // sized for that mesh, they would be read past their end, and a new view has none.
+    impl_->polydata->GetPointData()->RemoveArray("meshlitCentroidOffset");
+    impl_->mapper->RemoveVertexAttributeMapping("meshlitCentroidOffset");
     const std::size_t slots = n.vertex.size();
     points->SetNumberOfPoints(vtkIdType(slots));
     normals->SetNumberOfTuples(vtkIdType(slots));

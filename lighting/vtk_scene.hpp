@@ -31,7 +31,7 @@ class vtkImageData;
 namespace meshlit {
 
 struct ViewStats {
-  int program_builds = 0;  // shader programs VTK built for the actor so far
+  int program_builds = 0;  // distinct shader programs VTK built for the actor so far
   double normals_ms = 0;   // the last set_mesh's normals
   double shader_ms = 0;    // time of the first render after a structural change
 };

@@ -1,0 +1,241 @@
+// render_shot: one meshlit-shot image, for a single call and for each item of a batch.
+
+#include "app/shot_item.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/offscreen.hpp"
+#include "app/tool_main.hpp"
+#include "lighting/mtl.hpp"
+#include "lighting/scene_json.hpp"
+#include "lighting/vtk_scene.hpp"
+#include "meshio/atomic_file.hpp"
+#include "meshio/orient.hpp"
+#include "meshio/read.hpp"
+
+namespace meshlit {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// Frame k (from 1) of --turntable/--orbit: OUT-0001.png ...
+std::string frame_path(const std::string& out, int k) {
+  char number[32];
+  std::snprintf(number, sizeof number, "-%04d", k);
+  return fs::path(out).replace_extension().string() + number + fs::path(out).extension().string();
+}
+
+int usage(const std::string& line) {
+  std::fprintf(stderr, "meshlit-shot: %s\n", line.c_str());
+  return int(kExitUsage);
+}
+
+}  // namespace
+
+std::string ShotOptions::check() {
+  if (!size.empty() && !parse_size(size, width, height))
+    return "--size: expected WxH with each 1..16384, got '" + size + "'";
+  overlay_flags = OverlayFlags{};
+  overlay_flags.glyph_scale = glyph_scale;
+  if (std::string bad = parse_overlay_list(show, overlay_flags); !bad.empty()) return bad;
+  if (!background.empty()) {
+    Rgb c;
+    if (std::string bad = parse_background(background, c); !bad.empty()) return bad;
+    background_colour = c;
+  }
+  Camera any;  // the flags' checks do not depend on the camera they change
+  return apply_camera_flags(camera_flags, any);
+}
+
+ShotRenderer::ShotRenderer() = default;
+ShotRenderer::~ShotRenderer() {
+  view_.reset();
+  context_.reset();
+}
+
+vtkGenericOpenGLRenderWindow* ShotRenderer::window(int width, int height, int samples) {
+  if (!context_) {
+    context_ = std::make_unique<OffscreenContext>(width, height, false, samples);
+    context_->window()->SetMultiSamples(samples);
+    view_ = std::make_unique<SceneView>();
+    context_->window()->AddRenderer(view_->renderer());
+  } else {
+    context_->resize(width, height, samples);
+  }
+  return context_->window();
+}
+
+SceneView& ShotRenderer::view() {
+  return *view_;
+}
+
+int ShotRenderer::program_builds() const {
+  return view_ ? view_->stats().program_builds : 0;
+}
+
+int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& renderer) {
+  const auto start = Clock::now();
+  Scene scene;
+  std::string scene_dir = ".";
+  if (!item.scene_path.empty()) {
+    scene = read_scene_file(item.scene_path);
+    scene_dir = fs::path(item.scene_path).parent_path().string();
+    if (scene_dir.empty()) scene_dir = ".";
+  }
+  if (o.width > 0) {
+    scene.width = o.width;
+    scene.height = o.height;
+  }
+  if (!o.shading.empty())
+    scene.shading = o.shading == "flat"    ? Shading::flat
+                    : o.shading == "phong" ? Shading::phong
+                                           : Shading::gouraud;
+  if (!o.specular.empty())
+    scene.specular = o.specular == "phong" ? Highlight::phong : Highlight::blinn;
+  if (!o.face.empty())
+    scene.normals.face = o.face == "cross" ? FaceNormalSource::cross : FaceNormalSource::newell;
+  if (!o.vertex.empty())
+    scene.normals.vertex = o.vertex == "area"    ? VertexNormalSource::area
+                           : o.vertex == "angle" ? VertexNormalSource::angle
+                           : o.vertex == "max"   ? VertexNormalSource::max
+                           : o.vertex == "file"  ? VertexNormalSource::file
+                                                 : VertexNormalSource::uniform;
+  if (o.crease >= 0) scene.normals.crease_angle_degrees = o.crease;
+  if (o.background_colour) scene.background = *o.background_colour;
+  if (const std::string bad = apply_camera_flags(o.camera_flags, scene.camera); !bad.empty())
+    return usage(bad);
+  // An output that cannot be written (a device, a FIFO, a folder, a missing folder) is
+  // refused before any work; AtomicFile checks again when it writes.
+  check_output(o.frames_turn > 0 || o.frames_orbit > 0 ? frame_path(item.out, 1) : item.out);
+  std::string mesh_path = item.mesh_path;
+  if (mesh_path.empty()) {
+    if (scene.mesh.empty())
+      return usage((item.scene_path.empty() ? "" : printable(item.scene_path) + ": ") +
+                   "no mesh: give MESH or a scene with \"mesh\"");
+    mesh_path = (fs::path(scene_dir) / scene.mesh).string();
+  }
+
+  auto t = Clock::now();
+  LoadedMesh mesh = read_mesh_file(mesh_path);
+  if (o.orient) orient_mesh(mesh);
+  const double read_ms = ms_since(t);
+  // An OBJ's material library fills the material; the scene's fields override it.
+  MaterialOverrides from_file;
+  if (!mesh.material_library.empty()) {
+    const std::string mtl = (fs::path(mesh_path).parent_path() / mesh.material_library).string();
+    if (fs::exists(mtl))
+      from_file = read_mtl_file(mtl);
+    else
+      std::fprintf(stderr,
+                   "meshlit-shot: %s: material library %s not found; default material used\n",
+                   printable(mesh_path).c_str(), printable(mtl).c_str());
+  }
+  const Material front = resolve(Material{}, layered(from_file, scene.material));
+  const Material back = resolve(front, scene.back_material);
+  if (o.lighting == "cpu") {
+    if (scene.two_sided)
+      return usage("--lighting cpu is one-sided: " +
+                   (item.scene_path.empty() ? std::string("the scene")
+                                            : printable(item.scene_path)) +
+                   " has two_sided true");
+    scene.shading = Shading::gouraud;  // lighting at the vertices is what the CPU path does
+  }
+
+  vtkGenericOpenGLRenderWindow* window = renderer.window(scene.width, scene.height, o.samples);
+  SceneView& view = renderer.view();
+  view.set_cpu_lighting(o.lighting == "cpu");
+  const int builds_before = view.stats().program_builds;
+  view.set_mesh(mesh, scene);
+  const double normals_ms = view.stats().normals_ms;
+  view.set_scene(scene, front, back, !o.no_specialize);
+  Overlays overlays(view.renderer());
+  overlays.set_mesh(mesh);
+  overlays.update(view, o.overlay_flags);
+  t = Clock::now();
+  window->Render();
+  const double first_ms = ms_since(t);
+  if (o.lighting == "shader" && view.stats().program_builds == 0)
+    throw RenderError("the shader program was never built");
+  double frame_ms = 0;
+  if (o.stats) {
+    // Five more frames of the same view (the first of them is rendered again, not rebuilt).
+    frame_ms = time_frames(window, view.renderer(), 5).frame_ms;
+  }
+  if (!o.dump_dir.empty()) {  // DIR is created if missing; each file written whole or not at all
+    std::error_code ec;
+    fs::create_directories(o.dump_dir, ec);
+    if (ec) throw OutputError(o.dump_dir, "cannot create the folder: " + ec.message());
+    write_file_atomically((fs::path(o.dump_dir) / "vertex.glsl").string(), view.vertex_source());
+    write_file_atomically((fs::path(o.dump_dir) / "fragment.glsl").string(),
+                          view.fragment_source());
+  }
+
+  t = Clock::now();
+  if (o.frames_turn <= 0 && o.frames_orbit <= 0) {
+    write_image(window, item.out);
+  } else {
+    // N frames OUT-0001.png ...: the camera as framed for the first stays put (turntable) or
+    // circles the focal point about the view-up axis (orbit).
+    vtkCamera* cam = view.renderer()->GetActiveCamera();
+    Scene fixed = scene;
+    glm::dvec3 p, fp, up;
+    cam->GetPosition(&p.x);
+    cam->GetFocalPoint(&fp.x);
+    cam->GetViewUp(&up.x);
+    fixed.camera.position = p;
+    fixed.camera.focal_point = fp;
+    fixed.camera.view_up = up;
+    double range[2];
+    cam->GetClippingRange(range);
+    fixed.camera.clipping_range = std::array<double, 2>{range[0], range[1]};
+    const int n = std::max(o.frames_turn, o.frames_orbit);
+    for (int k = 0; k < n; ++k) {
+      const double degrees = 360.0 * k / n;
+      if (o.frames_turn > 0) {
+        Scene turned_scene = fixed;
+        turned_scene.transform = turned(fixed.transform, fp, up, degrees);
+        view.set_scene(turned_scene, front, back, !o.no_specialize);
+      } else if (k > 0) {
+        cam->Azimuth(360.0 / n);
+        view.renderer()->ResetCameraClippingRange();
+      }
+      overlays.update(view, o.overlay_flags);
+      window->Render();
+      write_image(window, frame_path(item.out, k + 1));
+    }
+  }
+  const double png_ms = ms_since(t);
+  if (o.stats)
+    std::printf("%s\n",
+                nlohmann::json{
+                    {"read_ms", read_ms},
+                    {"normals_ms", normals_ms},
+                    {"shader_ms", std::max(0.0, first_ms - frame_ms)},
+                    {"first_frame_ms", first_ms},
+                    {"frame_ms", frame_ms},
+                    {"png_ms", png_ms},
+                    {"image_estimate_mib",
+                     image_memory_bytes(scene.width, scene.height, o.samples) / (1 << 20)},
+                    {"program_builds", view.stats().program_builds - builds_before},
+                    {"total_ms", ms_since(start)}}
+                    .dump()
+                    .c_str());
+  return int(kExitOk);
+}
+
+}  // namespace meshlit
