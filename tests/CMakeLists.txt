@@ -359,3 +359,37 @@ input_test(in_shotMtlFifo "cli;osmesa" "printf 'mtllib m.mtl\\nv 0 0 0\\nv 1 0 0
 input_test(in_shotSceneOver16MiB "cli;osmesa" "head -c 17825792 /dev/zero | tr '\\0' ' ' > big.json && ${expect} 3 'big.json: is 17825792 bytes, more than the 16 MiB meshlit reads for this kind of file' ${shot} ${cube} --scene big.json -o x.png")
 input_test(in_appFifo app "mkfifo f.obj && xvfb-run -a -s '-screen 0 1280x1024x24' ${expect} 3 'f.obj: is not a regular file (a FIFO)' $<TARGET_FILE:meshlit> --screenshot x.png f.obj")
 set_tests_properties(in_appFifo PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}" TIMEOUT 60)
+
+# meshlit-shot --batch, --shard and --jobs (docs/performance.md, "Batch rendering"): the images
+# are the single calls', byte for byte; a failing item is reported and the rest written; the
+# shards and the workers give the same files; one shader program serves items of one plan.
+# Each case runs in a fresh folder of its own (tests/batch_test.sh says what each checks).
+set(batch_data ${td}/batch)
+set(batch_test ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh)
+output_test(batch_imagesAreTheSingleCalls "cli;osmesa" "${batch_test} ${shot} ${batch_data} matches")
+output_test(batch_imagesAreTheSingleCallsWithFlags "cli;osmesa" "${batch_test} ${shot} ${batch_data} matches --size 80x60 --shading flat --view iso --zoom 1.3 --show wireframe,boundary --background 1,1,1 --orient")
+output_test(batch_failingItemsReportedRestWritten "cli;osmesa" "${batch_test} ${shot} ${batch_data} failures")
+output_test(batch_shardsMakeTheWholeSet "cli;osmesa" "${batch_test} ${shot} ${batch_data} shards")
+output_test(batch_jobsGiveTheSameFiles "cli;osmesa" "${batch_test} ${shot} ${batch_data} jobs")
+output_test(batch_oneProgramForOnePlan "cli;osmesa" "${batch_test} ${shot} ${batch_data} programs")
+output_test(batch_unwritableOutputFailsThatItem "cli;osmesa" "${batch_test} ${shot} ${batch_data} unwritable")
+# Usage: exit 2 and one line.
+set(blist ${batch_data}/same-scene.txt)
+add_test(NAME batch_shardZero COMMAND ${expect} 2 "--shard: expected K/N with 1 <= K <= N" ${shot} --batch ${blist} -o ${out}/b --shard 0/2)
+add_test(NAME batch_shardPastN COMMAND ${expect} 2 "--shard: expected K/N with 1 <= K <= N" ${shot} --batch ${blist} -o ${out}/b --shard 3/2)
+add_test(NAME batch_shardNotNumbers COMMAND ${expect} 2 "got '1/two'" ${shot} --batch ${blist} -o ${out}/b --shard 1/two)
+add_test(NAME batch_shardWithoutBatch COMMAND ${expect} 2 "--shard requires --batch" ${shot} ${cube} -o ${out}/x.png --shard 1/2)
+add_test(NAME batch_jobsZero COMMAND ${expect} 2 "--jobs" ${shot} --batch ${blist} -o ${out}/b --jobs 0)
+add_test(NAME batch_jobsWithShard COMMAND ${expect} 2 "--jobs excludes --shard" ${shot} --batch ${blist} -o ${out}/b --jobs 2 --shard 1/2)
+add_test(NAME batch_meshAndBatch COMMAND ${expect} 2 "excludes" ${shot} ${cube} --batch ${blist} -o ${out}/b)
+set_tests_properties(batch_shardZero batch_shardPastN batch_shardNotNumbers batch_shardWithoutBatch batch_jobsZero
+  batch_jobsWithShard batch_meshAndBatch PROPERTIES LABELS cli)
+# A LIST that cannot be used: exit 3, one line naming it (and the line); nothing rendered.
+output_test(batch_listMissing cli "${expect} 3 'nolist.txt: cannot open: No such file' ${shot} --batch nolist.txt -o out && ${only} ''")
+output_test(batch_listIsADirectory cli "mkdir l && ${expect} 3 'l: is a directory' ${shot} --batch l -o out && ${only} 'l '")
+output_test(batch_listLineNotUtf8 cli "printf '${cube}\\n\\377x.obj\\n' > l.txt && ${expect} 3 'l.txt:line 2: is not valid UTF-8' ${shot} --batch l.txt -o out && ${only} 'l.txt '")
+output_test(batch_listLineTooLong cli "printf '%05000d\\n' 0 > l.txt && ${expect} 3 'l.txt:line 1: is 5000 bytes long, more than the 4096' ${shot} --batch l.txt -o out && ${only} 'l.txt '")
+# -o DIR is made with its parents; one that cannot be is exit 1.
+output_test(batch_outputFolderMade "cli;osmesa" "${shot} --batch ${blist} -o a/b/c --size 32x24 2>/dev/null && test -s a/b/c/cube.png && test -s a/b/c/icosphere.png")
+output_test(batch_outputFolderIsAFile cli "echo x > f && ${expect} 1 'f: cannot create the folder: Not a directory' ${shot} --batch ${blist} -o f && ${only} 'f '")
+output_test(batch_outputFolderUnder_aFile cli "echo x > f && ${expect} 1 'f/d: cannot create the folder: Not a directory' ${shot} --batch ${blist} -o f/d && ${only} 'f '")
