@@ -7,7 +7,7 @@ foreach(tool info normals gen)
 endforeach()
 
 add_executable(meshlit-bench meshlit_bench.cpp bench_normals.cpp bench_load.cpp bench_render.cpp
-  bench_overlays.cpp offscreen_osmesa.cpp)
+  bench_overlays.cpp bench_batch.cpp offscreen_osmesa.cpp)
 set_target_properties(meshlit-bench PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(meshlit-bench PRIVATE OSMesa meshlit::lighting meshlit::meshio CLI11::CLI11
   nlohmann_json::nlohmann_json VTK::FiltersCore VTK::IOPLY VTK::IOGeometry VTK::IOImage VTK::CommonDataModel

@@ -14,11 +14,14 @@ struct BenchOptions {
   std::string dir;   // where bench_load writes its files
   std::string only;  // run only the meshlit cases whose name contains this (peers always run)
   int samples = 0;   // render: multisamples
+  int items = 120;   // batch: meshes in the list
+  std::string size;  // batch: --size for meshlit-shot ("" for its default)
 };
 
 int bench_normals(const BenchOptions& o);
 int bench_load(const BenchOptions& o);
 int bench_render(const BenchOptions& o);
 int bench_overlays(const BenchOptions& o);
+int bench_batch(const BenchOptions& o);
 
 }  // namespace meshlit

@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
       "           float loop and memcpy.\n"
       "  load:    binary PLY and OBJ into the mesh, beside OpenMesh and VTK readers.\n"
       "  render:  frame times through OSMesa against VTK's stock mapper.\n"
-      "  overlays: an orbit's frame time with wireframe and boundary shown against none.",
+      "  overlays: an orbit's frame time with wireframe and boundary shown against none.\n"
+      "  batch:   meshes of mixed formats and sizes to PNGs: a loop of single meshlit-shot\n"
+      "           calls against meshlit-shot --batch (and --jobs 2), whole processes.",
       "meshlit-bench"};
   app.require_subcommand(1);
   BenchOptions o;
@@ -26,6 +28,15 @@ int main(int argc, char** argv) {
     sub->add_option("--runs", o.runs, "timed runs (median reported)")->capture_default_str();
     sub->add_flag("--json", o.json, "one JSON object per measurement");
   }
+  int batch_runs = 1;
+  CLI::App* batch = app.add_subcommand("batch", "a loop of single meshlit-shot calls against --batch");
+  batch->add_option("--items", o.items, "meshes in the list (100 to 100k faces)")
+      ->check(CLI::Range(2, 100000))
+      ->capture_default_str();
+  batch->add_option("--size", o.size, "meshlit-shot --size (default: its 800x600)");
+  batch->add_option("--runs", batch_runs, "timed runs of each (fastest reported)")->capture_default_str();
+  batch->add_option("--dir", o.dir, "folder for the temporary files (/tmp)");
+  batch->add_flag("--json", o.json, "one JSON object per measurement");
   app.get_subcommand("normals")->add_flag("--irregular", o.irregular, "jittered torus");
   app.get_subcommand("normals")->add_option(
       "--only", o.only, "only the meshlit cases containing this, e.g. newell+uniform");
@@ -39,6 +50,10 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("normals")) return bench_normals(o);
     if (app.got_subcommand("render")) return bench_render(o);
     if (app.got_subcommand("overlays")) return bench_overlays(o);
+    if (app.got_subcommand("batch")) {
+      o.runs = batch_runs;
+      return bench_batch(o);
+    }
     return bench_load(o);
   });
 }

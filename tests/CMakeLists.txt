@@ -393,3 +393,6 @@ output_test(batch_listLineTooLong cli "printf '%05000d\\n' 0 > l.txt && ${expect
 output_test(batch_outputFolderMade "cli;osmesa" "${shot} --batch ${blist} -o a/b/c --size 32x24 2>/dev/null && test -s a/b/c/cube.png && test -s a/b/c/icosphere.png")
 output_test(batch_outputFolderIsAFile cli "echo x > f && ${expect} 1 'f: cannot create the folder: Not a directory' ${shot} --batch ${blist} -o f && ${only} 'f '")
 output_test(batch_outputFolderUnder_aFile cli "echo x > f && ${expect} 1 'f/d: cannot create the folder: Not a directory' ${shot} --batch ${blist} -o f/d && ${only} 'f '")
+# The benchmark runs (a short list).
+add_test(NAME bench_batchQuick COMMAND env -u DISPLAY $<TARGET_FILE:meshlit-bench> batch --items 6 --size 64x48 --dir ${out})
+set_tests_properties(bench_batchQuick PROPERTIES LABELS "cli;osmesa" PASS_REGULAR_EXPRESSION "images identical to the single calls': 6 of 6")
