@@ -316,10 +316,6 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     impl_->mapper->MapDataArrayToVertexAttribute("meshlitCentroidOffset", "meshlitCentroidOffset",
                                                  vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   } else {
-    // A view kept across meshes (meshlit-shot --batch, the app) drops a flat mesh's offsets:
-    // sized for that mesh, they would be read past their end, and a new view has none.
-    impl_->polydata->GetPointData()->RemoveArray("meshlitCentroidOffset");
-    impl_->mapper->RemoveVertexAttributeMapping("meshlitCentroidOffset");
     const std::size_t slots = n.vertex.size();
     points->SetNumberOfPoints(vtkIdType(slots));
     normals->SetNumberOfTuples(vtkIdType(slots));
