@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -80,6 +81,7 @@ struct SceneView::Impl {
   glm::dmat4 model{1};
   ViewStats stats;
   vtkShaderProgram* last_program = nullptr;
+  std::set<vtkShaderProgram*> programs_seen;
   std::string vs, fs;
   std::vector<std::string> uniforms;
   bool cpu = false;
@@ -129,7 +131,9 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   if (p != last_program) {
     // A program VTK (re)built: keep its source as compiled, and what stayed active.
     last_program = p;
-    ++stats.program_builds;
+    // VTK's shader cache hands back a program it compiled before when a plan returns (a
+    // batch's items alternating two plans): that is a reuse, not a build.
+    if (programs_seen.insert(p).second) ++stats.program_builds;
     vs = p->GetVertexShader() ? p->GetVertexShader()->GetSource() : "";
     fs = p->GetFragmentShader() ? p->GetFragmentShader()->GetSource() : "";
     uniforms.clear();
