@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -131,7 +132,8 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   }
 
   auto t = Clock::now();
-  LoadedMesh mesh = read_mesh_file(mesh_path);
+  auto loaded = std::make_unique<LoadedMesh>(read_mesh_file(mesh_path));
+  LoadedMesh& mesh = *loaded;
   if (o.orient) orient_mesh(mesh);
   const double read_ms = ms_since(t);
   // An OBJ's material library fills the material; the scene's fields override it.
@@ -169,9 +171,17 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   t = Clock::now();
   view.set_scene(scene, front, back, !o.no_specialize);
   const double scene_ms = ms_since(t);
+  // VTK has its own copy of what it draws now. Unless an overlay draws from the mesh, the
+  // mesh goes before the first frame, whose buffers make the peak (docs/performance.md).
+  const bool overlays_need_mesh = o.overlay_flags.wireframe || o.overlay_flags.vertex_normals ||
+                                  o.overlay_flags.face_normals || o.overlay_flags.lights ||
+                                  o.overlay_flags.suspect_faces || o.overlay_flags.boundary ||
+                                  o.overlay_flags.non_manifold || o.overlay_flags.flipped ||
+                                  o.overlay_flags.components;
   Overlays overlays(view.renderer());
-  overlays.set_mesh(mesh);
+  if (overlays_need_mesh) overlays.set_mesh(mesh);
   overlays.update(view, o.overlay_flags);
+  if (!overlays_need_mesh) loaded.reset();
   t = Clock::now();
   window->Render();
   const double first_ms = ms_since(t);

@@ -1,6 +1,7 @@
 #include "lighting/vtk_scene.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <set>
 #include <cmath>
@@ -13,7 +14,7 @@
 #include <vtkCellPicker.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
-#include <vtkIdTypeArray.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
@@ -353,22 +354,25 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     triangles += table.face_start[face + 1] - table.face_start[face] - 2;
     first.push_back(std::uint32_t(triangles));
   }
-  vtkNew<vtkIdTypeArray> cell_offsets, connectivity;
+  // 32-bit indices: half the memory of vtkIdType's 64 bits, 16 MB at 1M faces. The readers'
+  // 2 GiB limit keeps 3 x triangles far below 2^31.
+  assert(3 * triangles < std::size_t(INT32_MAX));
+  vtkNew<vtkTypeInt32Array> cell_offsets, connectivity;
   cell_offsets->SetNumberOfValues(vtkIdType(triangles + 1));
   connectivity->SetNumberOfValues(vtkIdType(3 * triangles));
-  vtkIdType* off = cell_offsets->GetPointer(0);
-  vtkIdType* con = connectivity->GetPointer(0);
+  std::int32_t* off = cell_offsets->GetPointer(0);
+  std::int32_t* con = connectivity->GetPointer(0);
   std::size_t t = 0;
   for (std::size_t face = 0; face < table.face_count(); ++face) {
     const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
     for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++t) {
-      off[t] = vtkIdType(3 * t);
-      con[3 * t] = render_vertex[b];
-      con[3 * t + 1] = render_vertex[c];
-      con[3 * t + 2] = render_vertex[c + 1];
+      off[t] = std::int32_t(3 * t);
+      con[3 * t] = std::int32_t(render_vertex[b]);
+      con[3 * t + 1] = std::int32_t(render_vertex[c]);
+      con[3 * t + 2] = std::int32_t(render_vertex[c + 1]);
     }
   }
-  off[triangles] = vtkIdType(3 * triangles);
+  off[triangles] = std::int32_t(3 * triangles);
   vtkNew<vtkCellArray> tris;
   tris->SetData(cell_offsets, connectivity);
   impl_->mesh_path = lm.path;
