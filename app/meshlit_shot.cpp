@@ -39,12 +39,13 @@ int main(int argc, char** argv) {
   auto* jobs_option = app.add_option("--jobs", jobs, "under --batch: N worker processes, 1..256")
                           ->check(CLI::Range(1, 256))
                           ->needs(batch_option);
-  app.add_option("--shard", shard_text,
-                 "under --batch: K/N, only items K, K+N, K+2N, ... (1 <= K <= N)")
-      ->needs(batch_option)
-      ->excludes(jobs_option);
-  // A --jobs worker's report to its parent: not for users.
-  app.add_option("--report-fd", report_fd)->group("");
+  auto* shard_option =
+      app.add_option("--shard", shard_text,
+                     "under --batch: K/N, only items K, K+N, K+2N, ... (1 <= K <= N)")
+          ->needs(batch_option)
+          ->excludes(jobs_option);
+  // A --jobs worker's report to its parent: not for users (only with the --shard it is given).
+  app.add_option("--report-fd", report_fd)->group("")->needs(shard_option)->check(CLI::Range(3, 1 << 20));
   app.add_option("--size", o.size, "WxH, e.g. 800x600");
   app.add_option("--shading", o.shading, "flat | gouraud | phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
@@ -117,6 +118,13 @@ int main(int argc, char** argv) {
       ShotRenderer renderer;
       return render_shot(o, ShotItem{mesh_path, o.scene_path, out}, renderer);
     }
+    if (o.frames_turn > 0 || o.frames_orbit > 0) {
+      // Frame names (stem-0001.png) could be another item's stem: not in a batch.
+      std::fprintf(stderr, "meshlit-shot: --turntable and --orbit render one mesh, not a --batch\n");
+      return int(kExitUsage);
+    }
+    // A line per item under --stats, whole even when --jobs workers share the output.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     Shard shard;
     if (!shard_text.empty() && !parse_shard(shard_text, shard)) {
       std::fprintf(stderr, "meshlit-shot: --shard: expected K/N with 1 <= K <= N <= 100000, got '%s'\n",

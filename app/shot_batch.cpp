@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "app/tool_main.hpp"
@@ -82,7 +83,9 @@ std::vector<BatchItem> read_batch_list(const std::string& list, const std::strin
   const fs::path base = fs::path(list).parent_path();
   std::vector<BatchItem> items;
   std::set<std::string> names;
+  std::map<std::string, int> next_suffix;  // per stem: where the search for a free name goes on
   std::size_t at = 0;
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) at = 3;  // a UTF-8 byte order mark is not a path
   for (int line = 1; at < text.size(); ++line) {
     std::size_t end = text.find('\n', at);
     if (end == std::string::npos) end = text.size();
@@ -101,8 +104,11 @@ std::vector<BatchItem> read_batch_list(const std::string& list, const std::strin
     item.scene = lowercase_extension(path) == "json";
     std::string stem = fs::path(path).stem().string();
     if (stem.empty()) stem = "item";
+    // Each stem remembers its next suffix, so 20000 lines of one name take no longer than
+    // 20000 names (the search from -2 every time took 27 s).
     std::string name = stem;
-    for (int k = 2; !names.insert(name).second; ++k) name = stem + "-" + std::to_string(k);
+    int& k = next_suffix.try_emplace(stem, 2).first->second;
+    while (!names.insert(name).second) name = stem + "-" + std::to_string(k++);
     item.out = (fs::path(dir) / (name + ".png")).string();
     items.push_back(std::move(item));
   }
@@ -162,11 +168,11 @@ int run_jobs(int argc, char** argv, const std::vector<BatchItem>& items, int job
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--jobs") {
+    if (a == "--jobs" || a == "--report-fd") {
       ++i;
       continue;
     }
-    if (a.rfind("--jobs=", 0) == 0) continue;
+    if (a.rfind("--jobs=", 0) == 0 || a.rfind("--report-fd=", 0) == 0) continue;
     args.push_back(a);
   }
   struct Worker {
@@ -212,13 +218,15 @@ int run_jobs(int argc, char** argv, const std::vector<BatchItem>& items, int job
     while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
     }
     int r = 0, f = 0, b = 0;
-    if (std::sscanf(w.report.c_str(), "%d %d %d", &r, &f, &b) == 3) {
+    const bool ended_well =
+        WIFEXITED(status) && (WEXITSTATUS(status) == kExitOk || WEXITSTATUS(status) == kExitBadInput);
+    if (ended_well && std::sscanf(w.report.c_str(), "%d %d %d", &r, &f, &b) == 3) {
       rendered += r;
       failed += f;
       programs += b;
     } else {
-      // It reported nothing (killed, or it could not start): its items are not known to be
-      // written.
+      // It reported nothing, or crashed after reporting (killed, or it could not start): its
+      // items are not known to be written.
       lost = true;
       const Shard shard{k, n};
       for (std::size_t i = 0; i < items.size(); ++i) failed += shard.has(i) ? 1 : 0;
@@ -226,7 +234,7 @@ int run_jobs(int argc, char** argv, const std::vector<BatchItem>& items, int job
         std::fprintf(stderr, "meshlit-shot: worker %d/%d ended by signal %d; its items count as failed\n",
                      k, n, WTERMSIG(status));
       else
-        std::fprintf(stderr, "meshlit-shot: worker %d/%d exited %d without a report; its items count as failed\n",
+        std::fprintf(stderr, "meshlit-shot: worker %d/%d exited %d; its items count as failed\n",
                      k, n, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
     }
   }

@@ -391,6 +391,13 @@ output_test(batch_listMissing cli "${expect} 3 'nolist.txt: cannot open: No such
 output_test(batch_listIsADirectory cli "mkdir l && ${expect} 3 'l: is a directory' ${shot} --batch l -o out && ${only} 'l '")
 output_test(batch_listLineNotUtf8 cli "printf '${cube}\\n\\377x.obj\\n' > l.txt && ${expect} 3 'l.txt:line 2: is not valid UTF-8' ${shot} --batch l.txt -o out && ${only} 'l.txt '")
 output_test(batch_listLineTooLong cli "printf '%05000d\\n' 0 > l.txt && ${expect} 3 'l.txt:line 1: is 5000 bytes long, more than the 4096' ${shot} --batch l.txt -o out && ${only} 'l.txt '")
+# A byte order mark is not part of the first path; 20000 lines of one name are named in well
+# under a second (the search for a free name no longer starts from -2 each time: 27 s before).
+output_test(batch_listByteOrderMark "cli;osmesa" "printf '\\357\\273\\277${cube}\\n' > l.txt && ${shot} --batch l.txt -o out --size 32x24 2>/dev/null && ${only} 'l.txt out ' && test -s out/cube.png")
+output_test(batch_manyRepeatedNames cli "yes ${cube} | head -n 20000 > l.txt && timeout 10 ${shot} --batch l.txt -o out --size 8x8 --shard 1/100000 2>/dev/null && test -s out/cube.png")
+add_test(NAME batch_turntableRefused COMMAND ${expect} 2 "--turntable and --orbit render one mesh, not a --batch" ${shot} --batch ${blist} -o ${out}/b --turntable 3)
+add_test(NAME batch_reportFdNotForUsers COMMAND ${expect} 2 "requires --shard" ${shot} --batch ${blist} -o ${out}/b --jobs 2 --report-fd 5)
+set_tests_properties(batch_turntableRefused batch_reportFdNotForUsers PROPERTIES LABELS cli)
 # -o DIR is made with its parents; one that cannot be is exit 1.
 output_test(batch_outputFolderMade "cli;osmesa" "${shot} --batch ${blist} -o a/b/c --size 32x24 2>/dev/null && test -s a/b/c/cube.png && test -s a/b/c/icosphere.png")
 output_test(batch_outputFolderIsAFile cli "echo x > f && ${expect} 1 'f: cannot create the folder: Not a directory' ${shot} --batch ${blist} -o f && ${only} 'f '")
