@@ -3,6 +3,7 @@
 #include "app/diagnostics_panel.hpp"
 #include "app/scene_panel.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -272,7 +273,7 @@ QString MainWindow::keys_help() const {
 }
 
 MainWindow::~MainWindow() {
-  if (diagnosing_.valid()) diagnosing_.wait();
+  for (std::future<void>& f : diagnosing_) f.wait();
 }
 
 std::string MainWindow::open_path(const std::string& path, bool quiet) {
@@ -327,28 +328,45 @@ void MainWindow::mesh_changed() {
   empty_text_->hide();
   diagnostics_->clear();
   diagnostics_->set_status("Looking for faults...");
-  if (diagnosing_.valid()) diagnosing_.wait();  // one at a time
+  // Never waited for here: a thread still looking at an older mesh finishes on its own and
+  // its rows are dropped (the generation), so opening mesh after mesh never blocks.
+  diagnosing_.erase(std::remove_if(diagnosing_.begin(), diagnosing_.end(),
+                                   [](const std::future<void>& f) {
+                                     return f.wait_for(std::chrono::seconds(0)) ==
+                                            std::future_status::ready;
+                                   }),
+                    diagnosing_.end());
   const long generation = ++diagnostics_generation_;
-  diagnosing_ = std::async(std::launch::async, [this, mesh = mesh_, generation] {
+  diagnosing_.push_back(std::async(std::launch::async, [this, mesh = mesh_, generation] {
     const auto t0 = std::chrono::steady_clock::now();
-    auto rows = std::make_shared<std::vector<Diagnostic>>(diagnose(*mesh));
+    auto rows = std::make_shared<std::vector<Diagnostic>>();
+    QString failed;
+    try {
+      *rows = diagnose(*mesh);
+    } catch (const std::exception& e) {  // memory, most likely: say so rather than wait forever
+      failed = QString("Could not look for faults: %1").arg(e.what());
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    // Back on the window's thread; the destructor waits for this thread, so `this` lives.
+    // Back on the window's thread; the destructor waits for these threads, so `this` lives.
     QMetaObject::invokeMethod(
         this,
-        [this, rows, generation, ms] {
+        [this, rows, generation, ms, failed] {
           if (generation != diagnostics_generation_) return;  // a newer mesh is looked at
+          if (!failed.isEmpty()) {
+            diagnostics_->set_status(failed);
+            return;
+          }
           diagnostics_->set_diagnostics(std::move(*rows));
           diagnostics_->set_status(QString("found in %1 ms").arg(ms, 0, 'f', 0));
         },
         Qt::QueuedConnection);
-  });
+  }));
 }
 
 void MainWindow::wait_for_diagnostics() {
-  if (!diagnosing_.valid()) return;
-  diagnosing_.wait();
+  if (diagnosing_.empty()) return;
+  diagnosing_.back().wait();
   QCoreApplication::processEvents();  // delivers the rows
 }
 
@@ -375,6 +393,11 @@ std::string MainWindow::set_orient(bool on) {
 
 void MainWindow::set_multisamples(int samples) {
   widget_->renderWindow()->SetMultiSamples(samples);
+  for (KeyBinding& k : keys_)  // --samples 4 ticks View > Anti-aliasing too
+    if (k.text.startsWith("Anti-aliasing")) {
+      const QSignalBlocker quiet(k.action);
+      k.action->setChecked(samples > 0);
+    }
   render();
 }
 
@@ -408,15 +431,12 @@ void MainWindow::show_instance(const FaultInstance* instance) {
     const double min_radius = 0.1 * glm::length(all.hi - all.lo);
     const int* size = widget_->renderWindow()->GetSize();
     const CameraPose pose = close_up(now, box, min_radius, size[0], size[1]);
-    Camera& cam = scene_.camera;
-    cam.position = pose.position;
-    cam.focal_point = pose.focal_point;
-    cam.view_up = pose.view_up;
-    cam.clipping_range.reset();
-    cam.azimuth_degrees = cam.elevation_degrees = 0;
-    cam.zoom = 1;
-    apply();
-    return;
+    // VTK's camera only: the scene's camera stays what the person set (a saved scene keeps
+    // it), and an edit that does not touch the camera keeps this view.
+    c->SetPosition(&pose.position.x);
+    c->SetFocalPoint(&pose.focal_point.x);
+    c->SetViewUp(&pose.view_up.x);
+    view_->renderer()->ResetCameraClippingRange();
   }
   render();
 }

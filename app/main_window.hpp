@@ -120,7 +120,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<SceneView> view_;
   // Shared with the thread that looks for the Diagnostics panel's faults.
   std::shared_ptr<const LoadedMesh> mesh_;
-  std::future<void> diagnosing_;
+  std::vector<std::future<void>> diagnosing_;  // the newest last
   long diagnostics_generation_ = 0;
   Scene scene_;
   std::string scene_dir_ = ".";

@@ -3,6 +3,7 @@
 //   meshlit --screenshot OUT.png [--size WxH] [camera flags] [MESH|SCENE]   renders the first
 //   frame, saves, exits
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "app/tool_main.hpp"
 #include "lighting/camera.hpp"
 #include "lighting/overlays.hpp"
+#include "meshio/diagnostics.hpp"
 #include "meshio/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -135,6 +137,20 @@ int main(int argc, char** argv) {
     }
     background = c;
   }
+  if (!diagnostic.empty()) {
+    const auto& kinds = meshlit::diagnostic_kinds();
+    if (std::find(kinds.begin(), kinds.end(), diagnostic) == kinds.end()) {
+      std::string list;
+      for (const std::string& k : kinds) list += (list.empty() ? "'" : ", '") + k + "'";
+      std::fprintf(stderr, "meshlit: --diagnostic: no kind '%s' (the kinds: %s)\n",
+                   diagnostic.c_str(), list.c_str());
+      return meshlit::kExitUsage;
+    }
+    if (path.empty()) {
+      std::fprintf(stderr, "meshlit: --diagnostic needs a MESH or SCENE to look at\n");
+      return meshlit::kExitUsage;
+    }
+  }
   {
     meshlit::Camera check;
     if (const std::string bad = meshlit::apply_camera_flags(camera_flags, check); !bad.empty()) {
@@ -173,8 +189,8 @@ int main(int argc, char** argv) {
   }
   if (!diagnostic.empty()) window.wait_for_diagnostics();
   if (!diagnostic.empty() && !window.select_diagnostic(diagnostic)) {
-    std::fprintf(stderr, "meshlit: --diagnostic: no kind '%s' (docs/inspection.md lists them)\n",
-                 diagnostic.c_str());
+    std::fprintf(stderr, "meshlit: --diagnostic: the faults of %s could not be looked for\n",
+                 path.c_str());
     return meshlit::kExitUsage;
   }
   if (!window_image.empty()) {

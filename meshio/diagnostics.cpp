@@ -64,6 +64,14 @@ std::string edge_name(const Edge& e) {
 
 }  // namespace
 
+const std::vector<std::string>& diagnostic_kinds() {
+  static const std::vector<std::string> kinds = {
+      "boundary loops",   "non-manifold edges", "non-manifold vertices",
+      "flipped edges",    "degenerate faces",   "Newell/cross over 1 degree",
+      "isolated vertices", "faces on copied vertices", "components"};
+  return kinds;
+}
+
 std::vector<Diagnostic> diagnose(const LoadedMesh& m) {
   const MeshInfo info = mesh_info(m);
   const MeshTopology topo = mesh_topology(m);
@@ -72,7 +80,7 @@ std::vector<Diagnostic> diagnose(const LoadedMesh& m) {
   std::vector<Diagnostic> out(9);
 
   Diagnostic& loops = out[0];
-  loops = {"boundary loops", info.boundary_loops,
+  loops = {diagnostic_kinds()[0], info.boundary_loops,
            "open borders and holes: edges of one face, chained into loops", {}};
   {
     std::vector<std::vector<Edge>> by_loop(topo.boundary_loops);
@@ -91,22 +99,22 @@ std::vector<Diagnostic> diagnose(const LoadedMesh& m) {
     }
   }
 
-  out[1] = {"non-manifold edges", info.non_manifold_edges,
+  out[1] = {diagnostic_kinds()[1], info.non_manifold_edges,
             "edges of three faces or more: no inside and outside along them", {}};
   for (const Edge& e : topo.non_manifold_edges) add(out[1], b.edge(e, edge_name(e)));
 
-  out[2] = {"non-manifold vertices", info.non_manifold_vertices,
+  out[2] = {diagnostic_kinds()[2], info.non_manifold_vertices,
             "vertices where fans of faces meet at a point only (a bowtie)", {}};
   for (std::uint32_t v : topo.non_manifold_vertices) add(out[2], b.vertex(v));
 
-  out[3] = {"flipped edges", info.flipped_edges,
+  out[3] = {diagnostic_kinds()[3], info.flipped_edges,
             "edges whose two faces run the same way: inconsistent winding (--orient fixes it)",
             {}};
   for (const Edge& e : topo.flipped_edges) add(out[3], b.edge(e, edge_name(e)));
 
-  out[4] = {"degenerate faces", info.degenerate_faces,
+  out[4] = {diagnostic_kinds()[4], info.degenerate_faces,
             "faces of zero area: no normal of their own", {}};
-  out[5] = {"Newell/cross over 1 degree", info.faces_over_1_degree,
+  out[5] = {diagnostic_kinds()[5], info.faces_over_1_degree,
             "non-planar or badly shaped faces: the two face normals disagree", {}};
   std::vector<Vec3d> poly;
   for (std::size_t f = 0; f < t.face_count(); ++f) {
@@ -127,7 +135,7 @@ std::vector<Diagnostic> diagnose(const LoadedMesh& m) {
     }
   }
 
-  out[6] = {"isolated vertices", info.isolated_vertices, "vertices no face uses", {}};
+  out[6] = {diagnostic_kinds()[6], info.isolated_vertices, "vertices no face uses", {}};
   {
     std::vector<char> used(m.file_vertex_count, 0);
     for (std::uint32_t v : t.corner_vertex) used[m.file_vertex[v]] = 1;
@@ -135,7 +143,7 @@ std::vector<Diagnostic> diagnose(const LoadedMesh& m) {
       if (!used[v]) add(out[6], b.vertex(v));
   }
 
-  out[7] = {"faces on copied vertices", m.report.faces_split_off,
+  out[7] = {diagnostic_kinds()[7], m.report.faces_split_off,
             "faces the mesh structure refused, kept on copies of their vertices", {}};
   for (std::size_t f = 0; f < t.face_count(); ++f)
     for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c)
@@ -144,7 +152,7 @@ std::vector<Diagnostic> diagnose(const LoadedMesh& m) {
         break;
       }
 
-  out[8] = {"components", info.components.size(),
+  out[8] = {diagnostic_kinds()[8], info.components.size(),
             "pieces of the mesh: faces joined through shared edges", {}};
   {
     std::vector<FaultInstance> comps(topo.components);

@@ -44,5 +44,7 @@ struct Diagnostic {
 };
 
 std::vector<Diagnostic> diagnose(const LoadedMesh& mesh);
+// The kinds diagnose() lists, in its order (for flags that name one).
+const std::vector<std::string>& diagnostic_kinds();
 
 }  // namespace meshlit

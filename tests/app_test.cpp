@@ -22,6 +22,8 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
+#include <QTimer>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -455,6 +457,8 @@ class AppTest : public QObject {
     QCOMPARE(d->current_row(), loops);
     const int first = which();
     QVERIFY2(first >= 0, "the focal point is no loop's centre");
+    QVERIFY2(!w.scene().camera.position && !w.scene().camera.focal_point,
+             "the close-up was written into the scene (a saved scene would keep it)");
     const std::string shot = std::string(MESHLIT_OUT) + "/app-diag-loop.png";
     QVERIFY(w.save_screenshot(shot));
     double cx = 0, cy = 0;
@@ -514,7 +518,22 @@ class AppTest : public QObject {
   // and no two share a key (Qt fires neither of two ambiguous shortcuts).
   void keyTableIsHelpKeys() {
     MainWindow w;
-    const QString help = w.keys_help();
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // What Help > Keys shows, read off the dialog it opens (then closed).
+    QString help;
+    QTimer::singleShot(0, [&help] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        help = box->text();
+        box->accept();
+      }
+    });
+    QAction* keys_action = nullptr;
+    for (const KeyBinding& k : w.keys())
+      if (k.text == "Keys") keys_action = k.action;
+    QVERIFY(keys_action);
+    keys_action->trigger();
+    QVERIFY2(!help.isEmpty(), "Help > Keys showed no dialog");
     std::set<QString> seen;
     for (const KeyBinding& k : w.keys()) {
       const QString key = k.key.toString(QKeySequence::NativeText);
