@@ -354,9 +354,12 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     triangles += table.face_start[face + 1] - table.face_start[face] - 2;
     first.push_back(std::uint32_t(triangles));
   }
-  // 32-bit indices: half the memory of vtkIdType's 64 bits, 16 MB at 1M faces. The readers'
-  // 2 GiB limit keeps 3 x triangles far below 2^31.
-  assert(3 * triangles < std::size_t(INT32_MAX));
+  // 32-bit indices: half the memory of vtkIdType's 64 bits, 16 MB at 1M faces. A mesh of
+  // more corners than that can index is refused (no reader's limit rules it out for long
+  // polygons of small indices).
+  if (3 * triangles >= std::size_t(INT32_MAX))
+    throw InputError(lm.path, "", "has " + std::to_string(triangles) +
+                                      " triangles to draw, more than the 715827882 meshlit can");
   vtkNew<vtkTypeInt32Array> cell_offsets, connectivity;
   cell_offsets->SetNumberOfValues(vtkIdType(triangles + 1));
   connectivity->SetNumberOfValues(vtkIdType(3 * triangles));
