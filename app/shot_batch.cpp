@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <csignal>
 #include <map>
 #include <set>
 
@@ -182,12 +183,29 @@ int run_jobs(int argc, char** argv, const std::vector<BatchItem>& items, int job
   };
   std::vector<Worker> workers(static_cast<std::size_t>(n));
   std::fflush(nullptr);
+  // Workers already started are stopped and reaped before an error is thrown: none goes on
+  // writing into DIR after this process has said it failed.
+  auto give_up = [&](const char* what) {
+    const std::string cause = std::string("cannot start a worker: ") + what + ": " +
+                              std::strerror(errno);
+    for (Worker& w : workers)
+      if (w.pid > 0) {
+        kill(w.pid, SIGTERM);
+        while (waitpid(w.pid, nullptr, 0) < 0 && errno == EINTR) {
+        }
+        close(w.fd);
+      }
+    throw RenderError(cause);
+  };
   for (int k = 1; k <= n; ++k) {
     int p[2];
-    if (pipe2(p, O_CLOEXEC) != 0)
-      throw RenderError(std::string("cannot start a worker: ") + std::strerror(errno));
+    if (pipe2(p, O_CLOEXEC) != 0) give_up("pipe");
     const pid_t pid = fork();
-    if (pid < 0) throw RenderError(std::string("cannot start a worker: ") + std::strerror(errno));
+    if (pid < 0) {
+      close(p[0]);
+      close(p[1]);
+      give_up("fork");
+    }
     if (pid == 0) {
       const int report = dup(p[1]);  // the one descriptor the worker keeps across exec
       std::vector<std::string> a = args;
