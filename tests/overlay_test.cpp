@@ -440,9 +440,11 @@ TEST(OverlayImage, backgroundIsTheGivenColour) {
   EXPECT_EQ(shot.at(shot.w - 1, shot.h - 1), glm::ivec3(51, 102, 153));
 }
 
-TEST(OverlayImage, nonManifoldEdgeOfAFin) {
-  // Two quads in z = 0 and a third standing on their shared edge x = 0: that edge (three
-  // faces) is drawn, seen from the front as a vertical line, and nothing else is.
+namespace {
+// Two quads in z = 0 and a third standing on their shared edge x = 0: that edge (three faces)
+// is drawn, and nothing else is. Metric: orange pixels along the edge as the contract's camera
+// projects it, at least 0.8 per pixel of its length, none farther than 2.5 px from it.
+void expect_only_the_fin_edge(double azimuth, double elevation, const char* name) {
   const std::vector<std::array<double, 3>> p = {{-1, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-1, 1, 0},
                                                 {1, -1, 0},  {1, 1, 0},  {0, -1, 1}, {0, 1, 1}};
   const LoadedMesh mesh =
@@ -450,7 +452,9 @@ TEST(OverlayImage, nonManifoldEdgeOfAFin) {
   const MeshTopology topo = mesh_topology(mesh);
   ASSERT_EQ(topo.non_manifold_edges.size(), 1u);
   EXPECT_EQ(topo.non_manifold_edges[0], (MeshTopology::Edge{1, 2}));
-  const Scene s = scene();
+  Scene s = scene();
+  s.camera.azimuth_degrees = azimuth;
+  s.camera.elevation_degrees = elevation;
   OverlayFlags f;
   f.non_manifold = true;
   const Shot shot = shoot(mesh, s, &f);
@@ -466,36 +470,17 @@ TEST(OverlayImage, nonManifoldEdgeOfAFin) {
         EXPECT_LE(segment_distance({x + 0.5, y + 0.5}, a, b), 2.5) << x << "," << y;
       }
   EXPECT_GT(n, int(0.8 * glm::length(b - a)));
-  save_on_failure(shot, "overlay-non-manifold");
+  save_on_failure(shot, name);
+}
+}  // namespace
+
+TEST(OverlayImage, nonManifoldEdgeOfAFin) {
+  expect_only_the_fin_edge(0, 0, "overlay-non-manifold");  // from the front: a vertical line
 }
 
 TEST(OverlayImage, nonManifoldEdgeOfAFinSeenObliquely) {
-  // The fin above from azimuth 30, elevation 30: the steep faces beside the edge must not
-  // hide it (lines need a depth offset of their own). Metric: orange pixels along the
-  // projected edge, at least 0.8 per pixel of its length, none farther than 2.5 px from it.
-  const std::vector<std::array<double, 3>> p = {{-1, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-1, 1, 0},
-                                                {1, -1, 0},  {1, 1, 0},  {0, -1, 1}, {0, 1, 1}};
-  const LoadedMesh mesh =
-      mesh_from_polygons(p, {{0, 1, 2, 3}, {1, 4, 5, 2}, {1, 6, 7, 2}}, "fin");
-  Scene s = scene();
-  s.camera.azimuth_degrees = 30;
-  s.camera.elevation_degrees = 30;
-  OverlayFlags f;
-  f.non_manifold = true;
-  const Shot shot = shoot(mesh, s, &f);
-  const contract::Camera cam = contract::camera(s, test::points_of(mesh.mesh));
-  const glm::dvec2 a = contract::project(cam, s.width, s.height, {0, -1, 0}),
-                   b = contract::project(cam, s.width, s.height, {0, 1, 0});
-  auto orange = [](glm::ivec3 c) { return c.r > 200 && c.g > 80 && c.g < 150 && c.b < 50; };
-  int n = 0;
-  for (int y = 0; y < shot.h; ++y)
-    for (int x = 0; x < shot.w; ++x)
-      if (orange(shot.at(x, y))) {
-        ++n;
-        EXPECT_LE(segment_distance({x + 0.5, y + 0.5}, a, b), 2.5) << x << "," << y;
-      }
-  EXPECT_GT(n, int(0.8 * glm::length(b - a)));
-  save_on_failure(shot, "overlay-non-manifold-oblique");
+  // The steep faces beside the edge must not hide it (lines need a depth offset of their own).
+  expect_only_the_fin_edge(30, 30, "overlay-non-manifold-oblique");
 }
 
 TEST(OverlayImage, suspectsExactlyOverTheNonPlanarQuadAndGoneAboveItsDisagreement) {
