@@ -22,6 +22,8 @@ add_library(meshlit_lighting
   shader.cpp
   camera.cpp
   study.cpp
+  study_report.cpp
+  study_robustness.cpp
   vtk_scene.cpp
   overlays.cpp
 )
