@@ -1,5 +1,6 @@
 # meshlit::lighting: the scene (structs, JSON), the lighting model on the CPU (GLM), the GLSL
-# assembled per scene, and the thin VTK adapter that draws a scene (vtk_scene.cpp).
+# assembled per scene, and the thin VTK adapter that draws a scene (vtk_scene.cpp) and writes
+# its images (vtk_image.cpp).
 
 # The GLSL terms, embedded at build time as string constants (meshlit::glsl::<file name>).
 file(GLOB glsl_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/*.glsl)
@@ -24,6 +25,7 @@ add_library(meshlit_lighting
   study.cpp
   study_report.cpp
   study_robustness.cpp
+  vtk_image.cpp
   vtk_scene.cpp
   overlays.cpp
 )

@@ -15,15 +15,11 @@
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkTypeInt32Array.h>
-#include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLShaderProperty.h>
-#include <vtkImageWriter.h>
-#include <vtkJPEGWriter.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -32,19 +28,15 @@
 #include <vtkRenderer.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
-#include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtk_glew.h>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include "lighting/camera.hpp"
 #include "lighting/model.hpp"
-#include "meshio/atomic_file.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/normals.hpp"
-#include "meshio/read.hpp"
 
 namespace meshlit {
 
@@ -599,18 +591,6 @@ std::vector<std::string> SceneView::active_uniforms() const {
   return impl_->uniforms;
 }
 
-namespace {
-vtkSmartPointer<vtkWindowToImageFilter> grab(vtkRenderWindow* window) {
-  auto g = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  g->SetInput(window);
-  g->SetInputBufferTypeToRGB();
-  g->ReadFrontBufferOn();  // what the last Render() showed, without rendering again
-  g->ShouldRerenderOff();
-  g->Update();
-  return g;
-}
-}  // namespace
-
 FrameTiming time_frames(vtkRenderWindow* window, vtkRenderer* renderer, int frames) {
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t) {
@@ -630,55 +610,6 @@ FrameTiming time_frames(vtkRenderWindow* window, vtkRenderer* renderer, int fram
   }
   t.frame_ms = since(t0) / frames;
   return t;
-}
-
-std::vector<unsigned char> read_rgb(vtkRenderWindow* window) {
-  const auto g = grab(window);
-  auto* a = vtkUnsignedCharArray::SafeDownCast(g->GetOutput()->GetPointData()->GetScalars());
-  return {a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues()};
-}
-
-bool writable_image_format(const std::string& path) {
-  const std::string ext = lowercase_extension(path);
-  return ext == "png" || ext == "jpg" || ext == "jpeg";
-}
-
-void write_image(vtkImageData* image, const std::string& path) {
-  const std::string ext = lowercase_extension(path);
-  if (!writable_image_format(path))
-    throw InputError(path, "", "cannot write '." + ext + "' images: use .png, .jpg or .jpeg");
-  check_output(path);  // a device, FIFO or directory is refused before the work
-  // Encoded in memory, then written through AtomicFile: every write checked, nothing partial,
-  // and none of VTK's or libpng's own messages about files.
-  vtkUnsignedCharArray* bytes = nullptr;
-  vtkSmartPointer<vtkImageWriter> writer;
-  if (ext == "png") {
-    auto png = vtkSmartPointer<vtkPNGWriter>::New();
-    // zlib level 2, not VTK's 5: an 800x600 render encodes in 9.5 ms instead of 12.8 ms for
-    // 57 KB instead of 42 KB (meshlit-bench pipeline prints every level; docs/performance.md).
-    png->SetCompressionLevel(2);
-    png->WriteToMemoryOn();
-    png->SetInputData(image);
-    png->Write();
-    bytes = png->GetResult();
-    writer = png;
-  } else {
-    auto jpeg = vtkSmartPointer<vtkJPEGWriter>::New();
-    jpeg->SetQuality(95);
-    jpeg->WriteToMemoryOn();
-    jpeg->SetInputData(image);
-    jpeg->Write();
-    bytes = jpeg->GetResult();
-    writer = jpeg;
-  }
-  if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
-    throw OutputError(path, "VTK could not encode the image");
-  write_file_atomically(path, bytes->GetPointer(0), std::size_t(bytes->GetNumberOfValues()));
-}
-
-void write_image(vtkRenderWindow* window, const std::string& path) {
-  const auto g = grab(window);
-  write_image(g->GetOutput(), path);
 }
 
 }  // namespace meshlit
