@@ -30,8 +30,8 @@ vtk_module_autoinit(TARGETS meshlit-shot MODULES VTK::RenderingOpenGL2)
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(VTK REQUIRED COMPONENTS GUISupportQt)
 # The window and its panels, a library so that the app's Qt tests drive the very same code.
-add_library(meshlit_app_ui STATIC main_window.cpp main_window.hpp scene_panel.cpp scene_panel.hpp
-  diagnostics_panel.cpp diagnostics_panel.hpp)
+add_library(meshlit_app_ui STATIC main_window.cpp main_window_keys.cpp main_window.hpp scene_panel.cpp
+  scene_panel.hpp diagnostics_panel.cpp diagnostics_panel.hpp)
 set_target_properties(meshlit_app_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(meshlit_app_ui PUBLIC meshlit::lighting meshlit::meshio Qt5::Widgets VTK::GUISupportQt
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersSources VTK::FiltersCore

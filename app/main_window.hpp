@@ -112,6 +112,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void update_status();
+  // The menus and the key table (keys_) they are built from (main_window_keys.cpp).
+  void build_menus();
   void add_key(QMenu* menu, const QString& menu_name, const QString& text, const QKeySequence& key,
                const std::function<void()>& run, bool checkable = false);
   void mesh_changed();  // the overlays, diagnostics and empty text follow a new mesh
