@@ -240,22 +240,16 @@ std::array<unsigned char, 3> colour_of(const std::string& key) {
   return it == c.end() ? std::array<unsigned char, 3>{0, 0, 0} : it->second;
 }
 
-std::vector<Series> normals_series(const std::vector<StudyRow>& rows, const std::string& metric) {
+// One series a choice, its points the rows of `metric` (time, error); `describe` names it,
+// colours and marks it from its columns.
+template <class Describe>
+std::vector<Series> series_by_choice(const std::vector<StudyRow>& rows, const std::string& metric,
+                                     Describe describe) {
   std::map<std::string, Series> by;
   for (const StudyRow& r : rows) {
     if (r.metric != metric || !(r.ms > 0)) continue;
     Series& s = by[r.choice];
-    if (s.label.empty()) {
-      const ChoiceColumns c = choice_columns(r.study, r.choice);
-      s.label = r.choice.rfind("peer:", 0) == 0 ? c.implementation : r.choice;
-      s.colour = colour_of(c.weighting.empty() ? c.implementation : c.weighting);
-      s.marker = c.implementation != "meshlit" ? vtkPlotPoints::DIAMOND
-                 : c.crease != "off"          ? vtkPlotPoints::DIAMOND
-                 : c.face == "cross"          ? (c.precision == "float" ? vtkPlotPoints::CROSS
-                                                                        : vtkPlotPoints::SQUARE)
-                 : c.precision == "float"     ? vtkPlotPoints::PLUS
-                                              : vtkPlotPoints::CIRCLE;
-    }
+    if (s.label.empty()) describe(r, choice_columns(r.study, r.choice), s);
     s.points.push_back({r.ms, std::max(r.value, 1e-6)});
   }
   std::vector<Series> out;
@@ -263,29 +257,32 @@ std::vector<Series> normals_series(const std::vector<StudyRow>& rows, const std:
   return out;
 }
 
+std::vector<Series> normals_series(const std::vector<StudyRow>& rows, const std::string& metric) {
+  return series_by_choice(rows, metric, [](const StudyRow& r, const ChoiceColumns& c, Series& s) {
+    s.label = r.choice.rfind("peer:", 0) == 0 ? c.implementation : r.choice;
+    s.colour = colour_of(c.weighting.empty() ? c.implementation : c.weighting);
+    s.marker = c.implementation != "meshlit" ? vtkPlotPoints::DIAMOND
+               : c.crease != "off"          ? vtkPlotPoints::DIAMOND
+               : c.face == "cross"          ? (c.precision == "float" ? vtkPlotPoints::CROSS
+                                                                      : vtkPlotPoints::SQUARE)
+               : c.precision == "float"     ? vtkPlotPoints::PLUS
+                                            : vtkPlotPoints::CIRCLE;
+  });
+}
+
 std::vector<Series> image_series(const std::vector<StudyRow>& rows, const std::string& metric) {
-  std::map<std::string, Series> by;
-  for (const StudyRow& r : rows) {
-    if (r.metric != metric || !(r.ms > 0)) continue;
-    Series& s = by[r.choice];
-    if (s.label.empty()) {
-      const ChoiceColumns c = choice_columns(r.study, r.choice);
-      s.label = c.shading + " shading, " + c.highlight + " highlight" +
-                (c.implementation == "meshlit" ? "" : ", lighting on the cpu");
-      s.colour = colour_of(c.implementation != "meshlit" ? "cpu"
-                           : c.highlight == "phong"      ? "phong highlight"
-                                                         : c.shading);
-      s.marker = c.shading == "flat"      ? vtkPlotPoints::SQUARE
-                 : c.shading == "gouraud" ? (c.implementation == "meshlit" ? vtkPlotPoints::CIRCLE
-                                                                           : vtkPlotPoints::PLUS)
-                 : c.highlight == "phong" ? vtkPlotPoints::CROSS
-                                          : vtkPlotPoints::DIAMOND;
-    }
-    s.points.push_back({r.ms, std::max(r.value, 1e-6)});
-  }
-  std::vector<Series> out;
-  for (auto& [k, s] : by) out.push_back(std::move(s));
-  return out;
+  return series_by_choice(rows, metric, [](const StudyRow&, const ChoiceColumns& c, Series& s) {
+    s.label = c.shading + " shading, " + c.highlight + " highlight" +
+              (c.implementation == "meshlit" ? "" : ", lighting on the cpu");
+    s.colour = colour_of(c.implementation != "meshlit" ? "cpu"
+                         : c.highlight == "phong"      ? "phong highlight"
+                                                       : c.shading);
+    s.marker = c.shading == "flat"      ? vtkPlotPoints::SQUARE
+               : c.shading == "gouraud" ? (c.implementation == "meshlit" ? vtkPlotPoints::CIRCLE
+                                                                         : vtkPlotPoints::PLUS)
+               : c.highlight == "phong" ? vtkPlotPoints::CROSS
+                                        : vtkPlotPoints::DIAMOND;
+  });
 }
 
 }  // namespace
