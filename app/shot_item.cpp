@@ -173,11 +173,7 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   const double scene_ms = ms_since(t);
   // VTK has its own copy of what it draws now. Unless an overlay draws from the mesh, the
   // mesh goes before the first frame, whose buffers make the peak (docs/performance.md).
-  const bool overlays_need_mesh = o.overlay_flags.wireframe || o.overlay_flags.vertex_normals ||
-                                  o.overlay_flags.face_normals || o.overlay_flags.lights ||
-                                  o.overlay_flags.suspect_faces || o.overlay_flags.boundary ||
-                                  o.overlay_flags.non_manifold || o.overlay_flags.flipped ||
-                                  o.overlay_flags.components;
+  const bool overlays_need_mesh = o.overlay_flags.any();
   Overlays overlays(view.renderer());
   if (overlays_need_mesh) overlays.set_mesh(mesh);
   overlays.update(view, o.overlay_flags);

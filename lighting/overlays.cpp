@@ -35,30 +35,31 @@
 
 namespace meshlit {
 
+namespace {
+// Each --show name and the flag it sets: the one list that parsing and any() read.
+const std::pair<const char*, bool OverlayFlags::*> kOverlays[] = {
+    {"wireframe", &OverlayFlags::wireframe},       {"vertex-normals", &OverlayFlags::vertex_normals},
+    {"face-normals", &OverlayFlags::face_normals}, {"lights", &OverlayFlags::lights},
+    {"suspects", &OverlayFlags::suspect_faces},    {"boundary", &OverlayFlags::boundary},
+    {"non-manifold", &OverlayFlags::non_manifold}, {"flipped", &OverlayFlags::flipped},
+    {"components", &OverlayFlags::components}};
+}  // namespace
+
+bool OverlayFlags::any() const {
+  for (const auto& [name, flag] : kOverlays)
+    if (this->*flag) return true;
+  return false;
+}
+
 std::string parse_overlay_list(const std::string& list, OverlayFlags& f) {
   for (std::size_t b = 0; b <= list.size();) {
     std::size_t e = list.find(',', b);
     if (e == std::string::npos) e = list.size();
     const std::string item = list.substr(b, e - b);
-    if (item == "wireframe")
-      f.wireframe = true;
-    else if (item == "vertex-normals")
-      f.vertex_normals = true;
-    else if (item == "face-normals")
-      f.face_normals = true;
-    else if (item == "lights")
-      f.lights = true;
-    else if (item == "suspects")
-      f.suspect_faces = true;
-    else if (item == "boundary")
-      f.boundary = true;
-    else if (item == "non-manifold")
-      f.non_manifold = true;
-    else if (item == "flipped")
-      f.flipped = true;
-    else if (item == "components")
-      f.components = true;
-    else if (!(item.empty() && list.empty()))
+    bool known = false;
+    for (const auto& [name, flag] : kOverlays)
+      if (item == name) known = f.*flag = true;
+    if (!known && !(item.empty() && list.empty()))
       return "--show: unknown overlay '" + item + "' (the overlays: " + kOverlayNames + ")";
     b = e + 1;
   }
@@ -302,9 +303,7 @@ int Overlays::rebuilds() const {
 
 void Overlays::update(const SceneView& view, const OverlayFlags& f) {
   Impl& m = *impl_;
-  const bool any = f.wireframe || f.vertex_normals || f.face_normals || f.lights ||
-                   f.suspect_faces || f.boundary || f.non_manifold || f.flipped ||
-                   f.components || m.selected || m.marker_at;
+  const bool any = f.any() || m.selected || m.marker_at;
   // Nothing shown: no work at all (meshlit-shot without --show builds no table, no bounds).
   const bool have = m.mesh != nullptr && any;
   if (!have) {

@@ -50,6 +50,7 @@ struct OverlayFlags {
   double disagreement_degrees = 5;
   bool boundary = false, non_manifold = false, flipped = false, components = false;
   double glyph_scale = 0.03;  // normal glyphs' length, a fraction of the mesh's diagonal
+  bool any() const;           // some overlay is asked for
 };
 
 // The names --show takes, comma-separated, for both meshlit and meshlit-shot.
