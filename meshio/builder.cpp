@@ -17,6 +17,8 @@ std::string Place::str() const {
 
 MeshBuilder::MeshBuilder(LoadedMesh& out, std::string path) : out_(out), path_(std::move(path)) {
   out_.path = path_;
+  out_.face_start.assign(1, 0);
+  out_.corner_vertex.clear();
 }
 
 void MeshBuilder::reserve(std::size_t vertices, std::size_t faces) {
@@ -34,6 +36,8 @@ void MeshBuilder::reserve(std::size_t vertices, std::size_t faces) {
   out_.mesh.reserve(vertices, faces + faces / 2 + 3, faces);
   out_.file_vertex.reserve(vertices);
   out_.file_face.reserve(faces);
+  out_.face_start.reserve(faces + 1);
+  out_.corner_vertex.reserve(3 * faces);
   reserved_vertices_ = vertices;
   reserved_faces_ = faces;
 }
@@ -204,6 +208,9 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
          "its own copy of vertex " + which);
   }
   out_.file_face.push_back(static_cast<std::uint32_t>(file_face));
+  for (const Mesh::VertexHandle v : handles_)
+    out_.corner_vertex.push_back(static_cast<std::uint32_t>(v.idx()));
+  out_.face_start.push_back(static_cast<std::uint32_t>(out_.corner_vertex.size()));
   bool normals_usable = normals && all_corners_have_normals_;
   for (const Vec3d& n : nrm_)
     if (normals_usable && !(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]))) {

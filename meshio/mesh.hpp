@@ -66,6 +66,13 @@ struct LoadedMesh {
   // saturated there.
   std::vector<std::uint32_t> face_line;
   std::vector<std::uint32_t> vertex_line;
+  // The mesh's faces as the reader added them, for face_table(LoadedMesh) to take instead of
+  // walking OpenMesh's half-edges again: face f's corners are corner_vertex[face_start[f]]
+  // .. [face_start[f+1] - 1], mesh vertex indices (copies included) in the face's order.
+  // Filled by every reader; empty for a LoadedMesh made otherwise (as_loaded), and then the
+  // table walks the mesh. Whoever changes `mesh` after reading must clear both.
+  std::vector<std::uint32_t> face_start;
+  std::vector<std::uint32_t> corner_vertex;
   // Normals stored in the file, if every kept face corner has one: one per face corner, in the
   // order of the mesh's faces and of each face's vertices (as face_table() lists corners).
   std::vector<Vec3d> file_corner_normals;

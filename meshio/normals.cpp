@@ -43,17 +43,24 @@ bool parse(const std::string& s, VertexWeighting& w) {
   return false;
 }
 
+namespace {
+// The extent the table's points span (FaceTable::extent).
+double table_extent(const std::vector<Vec3d>& points) {
+  Vec3d lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (const Vec3d& p : points) {
+    lo.minimize(p);
+    hi.maximize(p);
+  }
+  const double extent = points.empty() ? 0 : (hi - lo).max();
+  return extent > 0 && std::isfinite(extent) ? extent : 1;
+}
+}  // namespace
+
 FaceTable face_table(const Mesh& mesh, bool with_adjacency) {
   FaceTable t;
   const std::size_t nv = mesh.n_vertices(), nf = mesh.n_faces();
   t.points.assign(mesh.points(), mesh.points() + nv);  // OpenMesh keeps them contiguous
-  Vec3d lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const Vec3d& p : t.points) {
-    lo.minimize(p);
-    hi.maximize(p);
-  }
-  const double extent = nv ? (hi - lo).max() : 0;
-  t.extent = extent > 0 && std::isfinite(extent) ? extent : 1;
+  t.extent = table_extent(t.points);
 
   t.face_start.resize(nf + 1);
   t.corner_vertex.reserve(mesh.n_halfedges() / 2 + 3 * nf / 2);
@@ -91,7 +98,20 @@ FaceTable face_table(const Mesh& mesh, bool with_adjacency) {
 }
 
 FaceTable face_table(const LoadedMesh& m, bool with_adjacency) {
-  FaceTable t = face_table(m.mesh, with_adjacency);
+  const std::size_t nf = m.mesh.n_faces();
+  // The reader's record of the faces is the walk's result, without the walk (at 1M faces the
+  // walk is about 15 ms of pointer chasing). Adjacency needs the half-edges anyway.
+  const bool recorded = !with_adjacency && m.face_start.size() == nf + 1 &&
+                        m.corner_vertex.size() == m.face_start.back();
+  FaceTable t;
+  if (recorded) {
+    t.points.assign(m.mesh.points(), m.mesh.points() + m.mesh.n_vertices());
+    t.extent = table_extent(t.points);
+    t.face_start = m.face_start;
+    t.corner_vertex = m.corner_vertex;
+  } else {
+    t = face_table(m.mesh, with_adjacency);
+  }
   if (m.mesh.n_vertices() > m.file_vertex_count && m.file_vertex.size() == m.mesh.n_vertices()) {
     t.file_vertex = m.file_vertex;
     t.file_vertices = m.file_vertex_count;
@@ -372,24 +392,33 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   const std::size_t slots = creases ? out.slot_vertex.size() : nfv;
   const std::uint32_t* target = creases ? out.corner_slot.data() : file_of_corner;
 
-  // Per slot, in T: the weighted sum and the sum of |weights| (for the cancellation test).
-  // Each face's contributions are computed in double and rounded once, when added.
-  // With two threads (no creases), each takes half the faces into its own sums, and the
-  // normalization below adds the two: faces are split by index, so the result does not depend
-  // on timing, only on the thread count.
-  using Acc = OpenMesh::VectorT<T, 4>;
+  // Per slot, in T: the weighted sum (summed in place in out.vertex, which the normalization
+  // then turns into the normal) and the sum of |weights| (for the cancellation test). Each
+  // face's contributions are computed in double and rounded once, when added. The weight sums
+  // are the one per-slot array of its own: at 1M faces a separate 16 MB accumulator of four
+  // lanes cost about 4 ms more, mostly in page faults.
+  // With two threads (no creases), the second takes the second half of the faces into sums of
+  // its own, and the normalization adds them: faces are split by index, so the result does
+  // not depend on timing, only on the thread count.
   const int threads = creases ? 1 : std::max(1, std::min(o.threads, 2));
-  std::vector<Acc> acc, acc2;
+  std::vector<Vec> sum2;
+  std::vector<T> weight, weight2;
 
-  auto run_faces = [&](std::size_t f_begin, std::size_t f_end, std::vector<Acc>& sums) {
-    sums.assign(slots, Acc(0));  // in the thread that fills it: its pages fault in there
+  auto run_faces = [&](std::size_t f_begin, std::size_t f_end, std::vector<Vec>& sums,
+                       std::vector<T>& weights) {
+    // Zeroed in the thread that fills them: their pages fault in there.
+    sums.assign(slots, Vec(0));
+    weights.assign(slots, T(0));
+    Vec* const sum = sums.data();
+    T* const wsum = weights.data();
     std::vector<const Vec3d*> scratch;
     auto add = [&](std::uint32_t c, const Vec3d& v, double w_abs) {
-      Acc& a = sums[target[c]];
+      const std::uint32_t i = target[c];
+      Vec& a = sum[i];
       a[0] += T(v[0]);
       a[1] += T(v[1]);
       a[2] += T(v[2]);
-      a[3] += T(w_abs);
+      wsum[i] += T(w_abs);
     };
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
@@ -482,47 +511,49 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
       }
     }
   };
-  out.vertex.resize(slots);
-  std::vector<char> fallback(slots, 0);
-  // Normalizes slots [i_begin, i_end), adding the second thread's sums; marks cancelled sums.
-  auto finish = [&](std::size_t i_begin, std::size_t i_end) {
+  // Normalizes slots [i_begin, i_end) in place, adding the second thread's sums; lists the
+  // slots whose sums cancelled (rare: a folded sheet).
+  auto finish = [&](std::size_t i_begin, std::size_t i_end, std::vector<std::uint32_t>& cancelled) {
     const T tiny = 64 * std::numeric_limits<T>::epsilon();
-    bool any = false;
     for (std::size_t i = i_begin; i < i_end; ++i) {
-      Acc a = acc[i];
-      if (!acc2.empty()) a += acc2[i];
-      const Vec sum(a[0], a[1], a[2]);
+      Vec sum = out.vertex[i];
+      T w = weight[i];
+      if (!sum2.empty()) {
+        sum += sum2[i];
+        w += weight2[i];
+      }
       const T l2 = sum.sqrnorm();
       // Sums are of unit vectors times weights of order 1, so |sum|^2 is almost always well
       // inside T's range; unit() rescales the rest.
       const bool in_range = l2 > std::numeric_limits<T>::min() * T(1e8) &&
                             l2 < std::numeric_limits<T>::max() * T(1e-8);
       const Vec u = in_range ? sum * (T(1) / std::sqrt(l2)) : unit(sum);
-      if (u.sqrnorm() > 0 && !(std::sqrt(l2) <= tiny * a[3])) {
+      if (u.sqrnorm() > 0 && !(std::sqrt(l2) <= tiny * w)) {
         out.vertex[i] = u;
       } else {
         out.vertex[i] = Vec(0);
-        if (a[3] > 0) fallback[i] = 1, any = true;
+        if (w > 0) cancelled.push_back(std::uint32_t(i));
       }
     }
-    return any;
   };
-  bool need_fallback;
+  std::vector<std::uint32_t> cancelled;
   if (threads == 2) {
-    std::thread second(run_faces, nf / 2, nf, std::ref(acc2));
-    run_faces(0, nf / 2, acc);
+    std::thread second(run_faces, nf / 2, nf, std::ref(sum2), std::ref(weight2));
+    run_faces(0, nf / 2, out.vertex, weight);
     second.join();
-    bool second_needs = false;
-    std::thread other([&] { second_needs = finish(slots / 2, slots); });
-    need_fallback = finish(0, slots / 2);
+    std::vector<std::uint32_t> cancelled2;
+    std::thread other([&] { finish(slots / 2, slots, cancelled2); });
+    finish(0, slots / 2, cancelled);
     other.join();
-    need_fallback = need_fallback || second_needs;
+    cancelled.insert(cancelled.end(), cancelled2.begin(), cancelled2.end());
   } else {
-    run_faces(0, nf, acc);
-    need_fallback = finish(0, slots);
+    run_faces(0, nf, out.vertex, weight);
+    finish(0, slots, cancelled);
   }
-  if (need_fallback) {
+  if (!cancelled.empty()) {
     // Cancelled sums: the unit normal of the heaviest incident face (the first on ties).
+    std::vector<char> fallback(slots, 0);
+    for (const std::uint32_t i : cancelled) fallback[i] = 1;
     std::vector<T> best(slots, T(-1));
     for (std::size_t f = 0; f < nf; ++f) {
       const Vec& n = out.face[f];

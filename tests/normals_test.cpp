@@ -1029,3 +1029,47 @@ TEST(FileVertexNormals, nonManifoldEdgeByHand) {
     EXPECT_LE(angle(n.vertex[n.corner_slot[corner(2, v)]], Vec3d(0, -1, 0)), 1e-15);
   }
 }
+
+// The readers record each face's corners as they add it (LoadedMesh::face_start and
+// corner_vertex), and face_table(LoadedMesh) takes that record instead of walking the
+// half-edges. Every file the loader keeps (copies made for refused faces, repeats removed,
+// faces dropped, strips split, every format) must give the walk's table exactly.
+TEST(FaceTableFromTheReader, isTheHalfedgeWalkForEveryTestFile) {
+  std::size_t files = 0, with_copies = 0;
+  for (const char* name :
+       {"ok_cube.obj", "ok_cube.off", "ok_cube.om", "ok_cube_ascii.ply", "ok_cube_binary_le.ply",
+        "ok_cube_binary_be.ply", "ok_cube_ascii.stl", "ok_cube_binary.stl", "ok_cube_binary.vtk",
+        "ok_cube_binary.vtp", "ok_polys.vtp", "ok_strip.vtk", "ok_quad_v5_metadata.vtk",
+        "ok_bowtie.obj", "ok_genus2.obj", "ok_forward_reference.obj", "obj_features.obj",
+        "fix_cube_inconsistent_winding.obj", "fix_flipped_strip.obj", "fix_flipped_tetra.obj",
+        "fix_nonmanifold_edge.obj", "fix_off_repeat.off", "fix_orphan_copy.obj",
+        "fix_repeat_consecutive.obj", "fix_repeat_cyclic.obj", "fix_stl_degenerate.stl",
+        "fix_too_few.obj", "fix_vertex_twice.obj", "precision_sliver.obj"}) {
+    SCOPED_TRACE(name);
+    const LoadedMesh lm = read_mesh_file(test_file(name));
+    ASSERT_EQ(lm.face_start.size(), lm.mesh.n_faces() + 1) << "the reader kept no record";
+    const FaceTable recorded = face_table(lm), walked = face_table(lm.mesh);
+    EXPECT_EQ(recorded.face_start, walked.face_start);
+    EXPECT_EQ(recorded.corner_vertex, walked.corner_vertex);
+    ASSERT_EQ(recorded.points.size(), walked.points.size());
+    for (std::size_t v = 0; v < walked.points.size(); ++v)
+      EXPECT_EQ(recorded.points[v], walked.points[v]) << "vertex " << v;
+    EXPECT_EQ(recorded.extent, walked.extent);
+    ++files;
+    if (lm.mesh.n_vertices() > lm.file_vertex_count) ++with_copies;
+  }
+  EXPECT_GE(with_copies, 3u) << "the list must hold files whose faces were given copies";
+  EXPECT_EQ(files, 29u);
+}
+
+// A mesh changed after reading without clearing the record (a face more) is walked: the
+// record is taken only where its counts are the mesh's.
+TEST(FaceTableFromTheReader, aRecordThatNoLongerFitsIsNotUsed) {
+  LoadedMesh lm = read_mesh_file(test_file("fix_nonmanifold_edge.obj"));
+  const auto v = [&](int i) { return Mesh::VertexHandle(i); };
+  const int n = int(lm.mesh.n_vertices());
+  lm.mesh.add_face(v(n - 1), lm.mesh.add_vertex(Vec3d(9, 9, 9)), lm.mesh.add_vertex(Vec3d(9, 8, 9)));
+  const FaceTable t = face_table(lm);
+  EXPECT_EQ(t.face_count(), lm.mesh.n_faces());
+  EXPECT_EQ(t.corner_vertex, face_table(lm.mesh).corner_vertex);
+}
