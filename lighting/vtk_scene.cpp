@@ -81,6 +81,12 @@ struct SceneView::Impl {
   std::string mesh_path;
   unsigned mesh_generation = 0;  // counts set_mesh calls
   std::vector<std::uint32_t> face_first_triangle;  // per mesh face, and one past the last
+  // The box around every vertex of the mesh, isolated ones included: what the camera frames,
+  // whichever vertices the shading draws (flat and the file's normals draw face corners only).
+  std::optional<Bounds> mesh_box;
+  // Vertices no face uses, where the polydata holds face corners only: with the polydata's
+  // points they are every vertex, for the 1e18 test.
+  std::vector<Vec3d> unreferenced;
   std::optional<CameraInputs> camera_inputs;
 
   void upload(vtkShaderProgram* p);
@@ -268,9 +274,10 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
 
   // Render vertices: one per normal slot, or one per face corner where every corner has a
   // normal of its own (flat shading, and the file's own normals).
-  const bool per_corner = scene.shading == Shading::flat || from_file;
+  const bool flat = scene.shading == Shading::flat;
+  const bool per_corner = flat || from_file;
   Normals<double> n;
-  if (scene.shading == Shading::flat)
+  if (flat)
     compute_face_normals<double>(table, o.face, n.face);
   else if (!from_file)
     compute_normals(table, o, n);
@@ -308,7 +315,9 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
       for (std::uint32_t c = b; c < e; ++c) {
         const Vec3d& p = table.points[table.corner_vertex[c]];
         const Vec3d d = centroid - p;
-        const Vec3d nn = from_file ? lm.file_corner_normals[c] : n.face[face];
+        // Flat is the face normal whatever the normals' source: the contract's flat face is
+        // one colour. The file's normals are per corner only for Gouraud and Phong.
+        const Vec3d nn = flat ? n.face[face] : lm.file_corner_normals[c];
         for (int k = 0; k < 3; ++k) {
           pp[3 * c + k] = p[k];
           op[3 * c + k] = float(d[k]);
@@ -337,6 +346,19 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   }
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
+  Bounds box{glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)};
+  for (const Vec3d& p : table.points) {
+    box.lo = glm::min(box.lo, glm::dvec3(p[0], p[1], p[2]));
+    box.hi = glm::max(box.hi, glm::dvec3(p[0], p[1], p[2]));
+  }
+  impl_->mesh_box = box;
+  impl_->unreferenced.clear();
+  if (per_corner) {
+    std::vector<char> used(table.vertex_count(), 0);
+    for (const std::uint32_t v : table.corner_vertex) used[v] = 1;
+    for (std::size_t v = 0; v < used.size(); ++v)
+      if (!used[v]) impl_->unreferenced.push_back(table.points[v]);
+  }
   // Polygons as fans from their first vertex, as the contract has every renderer split them.
   std::vector<std::uint32_t>& first = impl_->face_first_triangle;
   first.assign(1, 0);
@@ -389,14 +411,32 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) um->SetElement(r, c, m.model[c][r]);  // glm is column-major
   m.actor->SetUserMatrix(um);
-  // Rendering works in single precision: refuse what float cannot place.
-  double b[6];
-  m.polydata->GetBounds(b);
-  double reach = 0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec4 p = m.model * glm::dvec4(b[corner & 1], b[2 + ((corner >> 1) & 1)],
-                                              b[4 + ((corner >> 2) & 1)], 1);
-    reach = std::max({reach, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  // Rendering works in single precision: refuse what float cannot place, by the contract's
+  // rule, on the transformed vertices. The transformed box bounds them: only when the box
+  // reaches past 1e18 are the vertices themselves taken through M.
+  Bounds box;
+  if (m.mesh_box) {
+    box = *m.mesh_box;
+  } else {
+    double b[6];
+    m.polydata->GetBounds(b);
+    box = Bounds{{b[0], b[2], b[4]}, {b[1], b[3], b[5]}};
+  }
+  const Bounds world = transformed_bounds(box, m.model);
+  auto max_abs = [](const glm::dvec3& p) {
+    return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  };
+  double reach = std::max(max_abs(world.lo), max_abs(world.hi));
+  if (!(reach <= 1e18)) {
+    reach = 0;
+    auto take = [&](const double* q) {
+      const glm::dvec3 p(m.model * glm::dvec4(q[0], q[1], q[2], 1));
+      reach = std::max(reach, max_abs(p));
+      if (!std::isfinite(p.x + p.y + p.z)) reach = HUGE_VAL;
+    };
+    if (vtkPoints* pts = m.polydata->GetPoints())
+      for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) take(pts->GetPoint(i));
+    for (const Vec3d& p : m.unreferenced) take(p.data());
   }
   if (!(reach <= 1e18))
     throw InputError(m.mesh_path, "",
@@ -452,7 +492,6 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     w = rw->GetSize()[0];
     h = rw->GetSize()[1];
   }
-  const Bounds world = transformed_bounds(Bounds{{b[0], b[2], b[4]}, {b[1], b[3], b[5]}}, m.model);
   const CameraInputs inputs{s.camera, m.model, w, h, m.mesh_generation};
   if (!m.camera_inputs || !(*m.camera_inputs == inputs)) {
     const CameraPose pose = resolve_camera(s.camera, world, w, h, s.file);

@@ -32,6 +32,7 @@
 #include "lighting/model.hpp"
 #include "lighting/scene_json.hpp"
 #include "lighting/vtk_scene.hpp"
+#include "meshio/errors.hpp"
 #include "meshio/generators.hpp"
 #include "meshio/read.hpp"
 #include "meshio/write.hpp"
@@ -571,5 +572,114 @@ TEST(MovingLights, cameraLightsFollowTheEye) {
       EXPECT_LT(d, 0.5);
     else
       EXPECT_GT(d, 5.0);
+  }
+}
+
+// ------------------------------------------------------- flat, framing and the 1e18 limit
+
+namespace {
+
+Scene scene_json(const std::string& json) {
+  return parse_scene(json, "test scene");
+}
+
+std::size_t covered(const Image& im, glm::ivec3 background = {0, 0, 0}) {
+  std::size_t n = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x) n += im.at(x, y) != background;
+  return n;
+}
+
+}  // namespace
+
+// Flat is one colour a face from the face normal, whatever the normals' source: a quad facing
+// +z whose corners store three different normals, lit from (1, 0, 1) at infinity, diffuse 1
+// and nothing else, is 255 cos 45° = 180 at every pixel it covers.
+TEST(FlatImage, theFilesNormalsDoNotBendAFlatFace) {
+  const LoadedMesh quad = read_mesh_bytes(
+      "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+      "vn 0 0 1\nvn 1 0 0.2\nvn -1 0 0.2\nvn 0 1 0.1\n"
+      "f 1//1 2//2 3//3 4//4\n",
+      "obj", "quad-with-normals.obj");
+  ASSERT_FALSE(quad.file_corner_normals.empty());
+  const std::string lit = R"("lights": [{"position": [1, 0, 1, 0]}], "global_ambient": [0, 0, 0, 1],
+      "material": {"diffuse": [1, 1, 1, 1], "ambient": [0, 0, 0, 1]})";
+  const int want = int(std::lround(255 * std::sqrt(0.5)));
+  for (const char* normals : {R"("uniform")", R"("file")"}) {
+    SCOPED_TRACE(normals);
+    const Render r = render(quad, with(R"("shading": "flat", "normals": {"vertex": )" +
+                                       std::string(normals) + "}, " + lit));
+    std::size_t face = 0, wrong = 0;
+    for (int y = 0; y < r.image.h; ++y)
+      for (int x = 0; x < r.image.w; ++x) {
+        const glm::ivec3 c = r.image.at(x, y);
+        if (c == glm::ivec3(0)) continue;
+        ++face;
+        wrong += c != glm::ivec3(want);
+      }
+    EXPECT_GT(face, 1000u) << "the quad is not in view";
+    EXPECT_EQ(wrong, 0u) << "of " << face << " pixels, not " << want;
+    if (wrong) write_png(::testing::TempDir() + "flatFileNormals-render.png", r.image);
+  }
+}
+
+// The framing camera takes the mesh's bounds, every vertex in them: a vertex no face uses
+// moves the camera in every shading alike. A unit quad and a lone vertex at (5, 5, 0): the
+// quad's area on screen, from the contract's camera over all five points, is what each
+// shading covers.
+TEST(FramingImage, aVertexNoFaceUsesIsFramedInEveryShading) {
+  const LoadedMesh m = read_mesh_bytes("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 0\nf 1 2 3 4\n",
+                                       "obj", "quad-and-a-vertex.obj");
+  for (const char* shading : {"flat", "gouraud", "phong"}) {
+    SCOPED_TRACE(shading);
+    const Scene s = scene_json(std::string(R"({"size": [120, 120], "shading": ")") + shading +
+                               R"(", "global_ambient": [1, 1, 1, 1], "lights": []})");
+    const contract::Camera cam = contract::camera(s, mesh_points(m));
+    const glm::dmat4 view = contract::view(cam);
+    const double t = std::tan(glm::radians(cam.angle) / 2);
+    double area = 0;  // the projected quad, in pixels (shoelace)
+    const glm::dvec3 q[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    glm::dvec2 px[4];
+    for (int k = 0; k < 4; ++k) {
+      const glm::dvec3 e(view * glm::dvec4(q[k], 1));
+      px[k] = glm::dvec2((e.x / -e.z / t + 1) * s.width / 2, (e.y / -e.z / t + 1) * s.height / 2);
+    }
+    for (int k = 0; k < 4; ++k) area += px[k].x * px[(k + 1) % 4].y - px[(k + 1) % 4].x * px[k].y;
+    area = std::abs(area) / 2;
+    ASSERT_GT(area, 50) << "the prediction puts the quad out of view";
+    const Render r = render(m, s);
+    const double got = double(covered(r.image));
+    EXPECT_NEAR(got, area, 0.1 * area + 8) << "covered pixels against the predicted area";
+  }
+}
+
+// The 1e18 limit is on the transformed vertices, not on the transformed box around them: a
+// triangle reaching 1e18 along x and y, turned 45° about z, stays within it (the box's corner
+// (1e18, 1e18) would reach 1.41e18) and is drawn; one vertex past it is refused.
+TEST(FarMesh, theLimitIsOnTheVerticesNotOnTheirBox) {
+  const LoadedMesh inside = mesh_from_polygons({{1e18, 0, 0}, {0, 1e18, 0}, {0, 0, 0}},
+                                               {{0, 1, 2}}, "inside");
+  const LoadedMesh outside = mesh_from_polygons({{1e18, 0.5e18, 0}, {0, 1e18, 0}, {0, 0, 0}},
+                                                {{0, 1, 2}}, "outside");
+  // The same vertex past the limit, used by no face (flat draws face corners only).
+  const LoadedMesh lone = mesh_from_polygons({{1e18, 0, 0}, {0, 1e18, 0}, {0, 0, 0}, {1e18, 0.5e18, 0}},
+                                             {{0, 1, 2}}, "lone");
+  for (const char* shading : {"flat", "gouraud"}) {
+    SCOPED_TRACE(shading);
+    const Scene s = scene_json(std::string(R"({"size": [64, 64], "shading": ")") + shading +
+                               R"(", "transform": [{"rotate": [45, 0, 0, 1]}],
+        "global_ambient": [1, 1, 1, 1], "lights": [],
+        "camera": {"position": [0, 0, 9e17], "focal_point": [0, 0, 0], "view_angle": 100}})");
+    Render r;
+    EXPECT_NO_THROW(r = render(inside, s));
+    EXPECT_GT(covered(r.image), 10u) << "the triangle is not drawn";
+    for (const LoadedMesh* m : {&outside, &lone}) {
+      try {
+        render(*m, s);
+        ADD_FAILURE() << m->path << ": a vertex at 1.06e18 after the transform was not refused";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("1e18"), std::string::npos) << e.what();
+      }
+    }
   }
 }
