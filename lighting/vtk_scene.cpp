@@ -266,6 +266,10 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
       break;
   }
   o.crease_angle_degrees = scene.normals.crease_angle_degrees;
+  // The second core halves the face loop on big meshes; below about 100k faces starting a
+  // thread costs more than it saves. The split is by face index, so a mesh's normals depend
+  // on its size only, never on the machine or on timing.
+  o.threads = table.face_count() >= 100000 ? 2 : 1;
   const bool from_file = scene.normals.vertex == VertexNormalSource::file;
   if (from_file && lm.file_corner_normals.empty())
     throw InputError(

@@ -538,6 +538,10 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   };
   std::vector<std::uint32_t> cancelled;
   if (threads == 2) {
+    // Allocated here, filled (and so faulted in) there: memory a thread allocates goes back
+    // to that thread's malloc arena, where the main thread's next arrays cannot reuse it.
+    sum2.reserve(slots);
+    weight2.reserve(slots);
     std::thread second(run_faces, nf / 2, nf, std::ref(sum2), std::ref(weight2));
     run_faces(0, nf / 2, out.vertex, weight);
     second.join();
