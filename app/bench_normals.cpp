@@ -2,6 +2,7 @@
 // torus with exact normals, timed beside OpenMesh's update_normals, vtkPolyDataNormals, a plain
 // flat-array loop and a memcpy of the same bytes, all in one run.
 
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -21,6 +22,7 @@
 #include "meshio/generators.hpp"
 #include "meshio/normal_error.hpp"
 #include "meshio/normals.hpp"
+#include "meshio/read.hpp"
 
 namespace meshlit {
 namespace {
@@ -90,6 +92,23 @@ int bench_normals(const BenchOptions& o) {
   FaceTable table;
   const Timing t_table = time_it(o.runs, [&] { table = face_table(mesh); });
   emit({"face_table", t_table, {}, false}, {});
+  // The table as meshlit-shot takes it: from the record a reader keeps while it builds the
+  // mesh (LoadedMesh::face_start, corner_vertex), which is copied, not walked.
+  double t_record = 0;
+  {
+    std::vector<std::array<double, 3>> p(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) p[v][std::size_t(k)] = table.points[v][k];
+    std::vector<std::vector<int>> f(nf);
+    for (std::size_t i = 0; i < nf; ++i)
+      for (std::uint32_t c = table.face_start[i]; c < table.face_start[i + 1]; ++c)
+        f[i].push_back(int(table.corner_vertex[c]));
+    const LoadedMesh read = mesh_from_polygons(p, f, "torus");
+    FaceTable from_record;
+    const Timing t = time_it(o.runs, [&] { from_record = face_table(read); });
+    t_record = t.median_ms;
+    emit({"face_table(reader's record)", t, {}, false}, {});
+  }
   FaceTable table_adj;
   const Timing t_table_adj = time_it(o.runs, [&] { table_adj = face_table(mesh, true); });
   emit({"face_table+adjacency", t_table_adj, {}, false}, {});
@@ -263,6 +282,8 @@ int bench_normals(const BenchOptions& o) {
                 om / (t_table.median_ms + newell_uniform_double));
     std::printf("  update_normals / newell+uniform+double, table built    %.2f  (goal >= 3)\n",
                 om / newell_uniform_double);
+    std::printf("  update_normals / (reader's record + newell+uniform+double+2threads)  %.2f\n",
+                om / (t_record + newell_uniform_double_2t));
     std::printf("  vtkPolyDataNormals / newell+uniform+double             %.2f  (goal >= 10)\n",
                 vtk / newell_uniform_double);
     std::printf("robust options against the flat loop (time / flat loop; goal <= 3)\n");
