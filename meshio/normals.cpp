@@ -420,6 +420,29 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
       a[2] += T(v[2]);
       wsum[i] += T(w_abs);
     };
+    // The common case on its own: uniform weights, no creases, triangles only (faces have 3
+    // corners or more, so 3 a face on average means 3 each). The same arithmetic as below,
+    // without the per-face dispatch.
+    if (!creases && o.weighting == VertexWeighting::uniform &&
+        t.face_start[f_end] - t.face_start[f_begin] == 3 * (f_end - f_begin)) {
+      const Vec3d* const P = t.points.data();
+      const std::uint32_t* const cv = t.corner_vertex.data();
+      const std::uint32_t first = t.face_start[f_begin];
+      for (std::size_t f = f_begin; f < f_end; ++f) {
+        const std::uint32_t b = first + std::uint32_t(3 * (f - f_begin));
+        const Vec3d N = triangle_cross<double>(P[cv[b]], P[cv[b + 1]], P[cv[b + 2]], 1.0);
+        const double l2 = N.sqrnorm();
+        const Vec3d n = l2 > 1e-280 && l2 < 1e280
+                            ? N * (1 / std::sqrt(l2))
+                            : face_geom(t, f, o.face, false, scratch).n;  // scaled first
+        out.face[f] = cast<T>(n);
+        const double w = n.sqrnorm() > 0 ? 1 : 0;
+        add(b, n, w);
+        add(b + 1, n, w);
+        add(b + 2, n, w);
+      }
+      return;
+    }
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
       Vec3d n;
