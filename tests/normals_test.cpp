@@ -1073,3 +1073,42 @@ TEST(FaceTableFromTheReader, aRecordThatNoLongerFitsIsNotUsed) {
   EXPECT_EQ(t.face_count(), lm.mesh.n_faces());
   EXPECT_EQ(t.corner_vertex, face_table(lm.mesh).corner_vertex);
 }
+
+// Quads first, triangles after: the second thread's half is all triangles (the loop for
+// triangles only) while its corners do not start at 3 per face before it. A wavy sheet, so
+// that the normals differ from face to face.
+TEST(VertexNormals, trianglesAfterPolygonsOnTwoThreads) {
+  const int n = 12;
+  Mesh m;
+  std::vector<Mesh::VertexHandle> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      v.push_back(m.add_vertex(Vec3d(i, j, 0.3 * std::sin(i) * std::cos(0.7 * j))));
+  auto at = [&](int i, int j) { return v[std::size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (j < n / 3) {
+        m.add_face(std::vector<Mesh::VertexHandle>{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      } else {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  const FaceTable t = face_table(m);
+  ASSERT_GT(t.face_start[t.face_count() / 2], 3 * (t.face_count() / 2)) << "quads come first";
+  Normals<double> one, two;
+  compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::uniform, 180, 1}, one);
+  compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::uniform, 180, 2}, two);
+  EXPECT_EQ(one.face, two.face);
+  for (std::size_t f = 0; f < t.face_count(); ++f) {
+    std::vector<Vec3d> p;
+    std::vector<std::uint32_t> idx;
+    for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c) {
+      idx.push_back(std::uint32_t(p.size()));
+      p.push_back(t.points[t.corner_vertex[c]]);
+    }
+    EXPECT_LE(angle(two.face[f], textbook_newell(p, idx)), 1e-12) << "face " << f;
+  }
+  for (std::size_t i = 0; i < one.vertex.size(); ++i)
+    EXPECT_LE(angle(one.vertex[i], two.vertex[i]), 1e-14) << "vertex " << i;
+}
