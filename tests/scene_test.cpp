@@ -357,3 +357,53 @@ TEST(Mtl, badValuesNameTheLine) {
   EXPECT_THROW(parse_mtl("newmtl a\nKs 1.5 0 0\n", "m.mtl"), InputError);
   EXPECT_THROW(parse_mtl("newmtl a\nNs high\n", "m.mtl"), InputError);
 }
+
+// The contract's defaults for the fields the render checks never vary: they predict from the
+// parsed Scene, so a wrong default would pass them all.
+TEST(SceneDefaults, everyWrittenOutLightAndMaterialFieldIsTheContracts) {
+  const Scene s = parse(R"({"lights": [{"spot": {}}]})");
+  ASSERT_EQ(s.lights.size(), 1u);
+  const Light& l = s.lights[0];
+  EXPECT_EQ(l.specular, Rgba(1, 1, 1, 1));
+  EXPECT_EQ(l.attenuation, glm::dvec3(1, 0, 0));
+  ASSERT_TRUE(l.spot);
+  EXPECT_EQ(l.spot->direction, glm::dvec3(0, 0, -1));
+  EXPECT_EQ(l.spot->cutoff_degrees, 90);
+  EXPECT_EQ(l.spot->exponent, 0);
+  const Material m = resolve(Material{}, s.material);
+  EXPECT_EQ(m.ambient, Rgba(0.2, 0.2, 0.2, 1));
+  EXPECT_EQ(m.emissive, Rgba(0, 0, 0, 1));
+  const Material back = resolve(m, s.back_material);
+  EXPECT_EQ(back.diffuse, m.diffuse);
+}
+
+// Each range's ends: the last value in is accepted, the first one out refused.
+TEST(SceneLimits, theEndsOfEachRange) {
+  for (const char* ok :
+       {R"({"size": [16384, 1]})", R"({"size": [1, 16384]})",
+        R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}]})", R"({"camera": {"view_angle": 1}})",
+        R"({"camera": {"view_angle": 179}})", R"({"normals": {"crease_angle": 0}})",
+        R"({"normals": {"crease_angle": 180}})", R"({"lights": [{"spot": {"cutoff": 0}}]})",
+        R"({"lights": [{"spot": {"cutoff": 90}}]})", R"({"material": {"shininess": 0}})",
+        R"({"lights": [{"diffuse": [5, 0, 0, 1]}]})", "{}  \n\t\r\n "}) {
+    SCOPED_TRACE(ok);
+    EXPECT_NO_THROW(parse(ok));
+  }
+  for (const char* bad :
+       {R"({"size": [16385, 1]})", R"({"size": [1, 16385]})",
+        R"({"camera": {"view_angle": 0.999}})", R"({"camera": {"view_angle": 179.001}})",
+        R"({"normals": {"crease_angle": 180.001}})", R"({"normals": {"crease_angle": -0.001}})",
+        R"({"lights": [{"spot": {"cutoff": 90.001}}]})", R"({"lights": [{"spot": {"cutoff": -1}}]})",
+        R"({"lights": [{"diffuse": [-0.001, 0, 0, 1]}]})", R"({"material": {"diffuse": [1.001, 0, 0, 1]}})"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(parse(bad), InputError);
+  }
+}
+
+// Anything but white space after the object is an error.
+TEST(SceneRead, anythingAfterTheObjectIsAnError) {
+  for (const char* bad : {"{} x", "{}{}", "{} []", "{} 0", "{} //", "{}\n}", "{} \"\""}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(parse(bad), InputError);
+  }
+}
