@@ -683,3 +683,52 @@ TEST(FarMesh, theLimitIsOnTheVerticesNotOnTheirBox) {
     }
   }
 }
+
+// A polygon is a fan from its first vertex in Gouraud and Phong too. A square facing the
+// camera whose corner 1 alone has a normal towards the headlight (the others lie in the
+// plane): split along corner 0 to 2, the half (0, 2, 3) is dark everywhere; split along 1 to
+// 3 it would not be. Every pixel centre well inside a half is predicted by the test's own
+// barycentric weights in the fan's triangles.
+TEST(FanImage, aPolygonIsAFanFromItsFirstVertexInGouraudAndPhong) {
+  const LoadedMesh quad = read_mesh_bytes(
+      "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+      "vn 1 0 0\nvn 0 0 1\nvn 1 0 0\nvn 1 0 0\n"
+      "f 1//1 2//2 3//3 4//4\n",
+      "obj", "fan-quad.obj");
+  for (const char* shading : {"gouraud", "phong"}) {
+    SCOPED_TRACE(shading);
+    const Scene s = with(std::string(R"("shading": ")") + shading + R"(",
+        "normals": {"vertex": "file"}, "global_ambient": [0, 0, 0, 1],
+        "material": {"ambient": [0, 0, 0, 1], "diffuse": [1, 1, 1, 1]})");
+    const Render r = render(quad, s);
+    // The base scene's camera: eye (0, 0, 5) towards the origin, y up, 30 degrees.
+    const double t = std::tan(glm::radians(15.0)), aspect = double(s.width) / s.height;
+    int checked = 0, worst = 0, dark_side = 0;
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const double wx = (2 * (x + 0.5) / s.width - 1) * t * aspect * 5;
+        const double wy = (2 * (y + 0.5) / s.height - 1) * t * 5;
+        if (std::abs(wx) > 0.9 || std::abs(wy) > 0.9) continue;
+        if (std::abs(wy - wx) < 0.1 || std::abs(wy + wx) < 0.1) continue;  // near a diagonal
+        // Fan triangles (0, 1, 2) below the diagonal y = x, (0, 2, 3) above it; the weight of
+        // corner 1 in the first: p - p0 = a (p1 - p0) + b (p2 - p0), a = (x - y) / 2.
+        const double w1 = wy < wx ? (wx - wy) / 2 : 0;
+        double value;
+        if (std::string(shading) == "gouraud") {
+          value = w1;  // corner 1 lit fully, the others not at all
+        } else {
+          const glm::dvec3 n = glm::normalize(w1 * glm::dvec3(0, 0, 1) + (1 - w1) * glm::dvec3(1, 0, 0));
+          value = std::max(n.z, 0.0);
+        }
+        const int want = int(std::lround(255 * value));
+        const int got = r.image.at(x, y).r;
+        worst = std::max(worst, std::abs(want - got));
+        ++checked;
+        dark_side += wy > wx;
+      }
+    EXPECT_GT(checked, 1000);
+    EXPECT_GT(dark_side, 400);
+    EXPECT_LE(worst, 2) << "max channel difference over " << checked << " pixels";
+    if (worst > 2) write_png(::testing::TempDir() + std::string("fan-") + shading + "-render.png", r.image);
+  }
+}
