@@ -51,6 +51,11 @@ const ViewCase kViews[] = {
      glm::normalize(glm::dvec3(-1, 2, -1))},
     {"zUpFront", R"({"view_up": [0, 0, 1]})", {0, -1, 0}, {0, 0, 1}},  // looks along +y
     {"zUpRight", R"({"view_up": [0, 0, 1], "view": "right"})", {1, 0, 0}, {0, 0, 1}},
+    // Within 1e-6 of +z is +z's case (front -y); just past it, the part of +z across u.
+    {"zUpWithin1e6", R"({"view_up": [5e-7, 0, 1]})", {0, -1, 0},
+     glm::normalize(glm::dvec3(5e-7, 0, 1))},
+    {"zUpJustPast1e6", R"({"view_up": [2e-6, 0, 1]})", glm::normalize(glm::dvec3(-1, 0, 2e-6)),
+     glm::normalize(glm::dvec3(2e-6, 0, 1))},
     {"zDownFront", R"({"view_up": [0, 0, -2]})", {0, 1, 0}, {0, 0, -1}},
     {"zUpTop", R"({"view_up": [0, 0, 1], "view": "top"})", {0, 0, 1}, {0, 1, 0}},
     {"xUpFront", R"({"view_up": [1, 0, 0]})", {0, 0, 1}, {1, 0, 0}},
