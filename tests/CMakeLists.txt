@@ -84,6 +84,9 @@ add_test(NAME shot_sampleScene COMMAND env -u DISPLAY ${shot} --scene ${scenes}/
 set_tests_properties(shot_sampleScene PROPERTIES PASS_REGULAR_EXPRESSION "\"total_ms\"")
 add_test(NAME shot_meshOnlyDefaultScene COMMAND ${expect} 0 "" env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --size 64x48 -o ${out}/cube.png)
 add_test(NAME shot_everyShadingAndCpu COMMAND sh -c "for m in flat gouraud phong; do env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/icosphere.obj --shading $m --size 64x48 -o ${out}/m.png || exit 1; done; env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/icosphere.obj --lighting cpu --size 64x48 -o ${out}/m.png")
+# A mesh on the command line wins over the scene's `mesh`: the scene's (missing) mesh is never
+# read, and the image is that of the same scene without a mesh of its own.
+add_test(NAME shot_commandLineMeshWinsOverTheScenes COMMAND sh -c "printf '{\"mesh\": \"nowhere.obj\", \"size\": [64, 48]}' > ${out}/named.json && printf '{\"size\": [64, 48]}' > ${out}/unnamed.json && env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --scene ${out}/named.json -o ${out}/named.png && env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --scene ${out}/unnamed.json -o ${out}/unnamed.png && cmp ${out}/named.png ${out}/unnamed.png && ! env -u DISPLAY ${shot} --scene ${out}/named.json -o ${out}/x.png 2>/dev/null")
 add_test(NAME shot_tooManySamples COMMAND ${expect} 2 "--samples" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --samples 8 -o ${out}/x.png)
 add_test(NAME shot_noMesh COMMAND ${expect} 2 "no mesh" ${shot} -o ${out}/x.png)
 add_test(NAME shot_badSize COMMAND ${expect} 2 "--size" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --size 10by10 -o ${out}/x.png)
