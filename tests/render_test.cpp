@@ -732,3 +732,21 @@ TEST(FanImage, aPolygonIsAFanFromItsFirstVertexInGouraudAndPhong) {
     if (worst > 2) write_png(::testing::TempDir() + std::string("fan-") + shading + "-render.png", r.image);
   }
 }
+
+// A back face takes its alpha from back_material's diffuse: the plane seen from behind
+// (camera at -z, light from -z in the world), two-sided, front opaque and back at alpha 0.3,
+// is 0.3 of the back colour over 0.7 of the background; one-sided it is the front, opaque.
+TEST(Translucency, aBackFaceTakesBackMaterialsAlpha) {
+  const std::string base = R"("background": [0.2, 0.4, 0.9], "global_ambient": [0, 0, 0, 1],
+      "camera": {"position": [0, 0, -5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]},
+      "lights": [{"position": [0, 0, -1, 0]}],
+      "material": {"diffuse": [1, 0.5, 0, 1]}, "back_material": {"diffuse": [0, 1, 0.5, 0.3]})";
+  const Scene two = with(base + R"(, "two_sided": true)");
+  const glm::ivec3 got = render(plane(), two).image.at(80, 60);
+  const glm::dvec3 back(0, 1, 0.5);  // the negated normal faces the light: n.l = 1
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(got[k], 255 * (0.3 * back[k] + 0.7 * two.background[k]), 2.0) << k;
+  // One-sided, the back is lit with its own normal (+z, away from the light): black, opaque.
+  const glm::ivec3 one = render(plane(), with(base)).image.at(80, 60);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(one[k], 0, 1.0) << k;
+}
