@@ -37,6 +37,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
+find_package(PNG REQUIRED)  # lighting/vtk_image.cpp encodes the renders itself
 
 add_subdirectory(meshio)
 add_subdirectory(lighting)

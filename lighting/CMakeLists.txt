@@ -33,6 +33,6 @@ add_library(meshlit::lighting ALIAS meshlit_lighting)
 target_include_directories(meshlit_lighting PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(meshlit_lighting
   PUBLIC meshlit::meshio glm::glm
-  PRIVATE nlohmann_json::nlohmann_json meshlit_warnings
+  PRIVATE nlohmann_json::nlohmann_json meshlit_warnings PNG::PNG
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel VTK::CommonCore VTK::IOImage
     VTK::FiltersCore VTK::FiltersSources)

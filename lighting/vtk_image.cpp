@@ -1,5 +1,8 @@
 #include "lighting/vtk_scene.hpp"
 
+#include <csetjmp>
+
+#include <png.h>
 #include <vtkImageData.h>
 #include <vtkImageWriter.h>
 #include <vtkJPEGWriter.h>
@@ -17,6 +20,47 @@
 namespace meshlit {
 
 namespace {
+
+struct PngOut {
+  std::vector<unsigned char> bytes;
+};
+
+void png_append(png_structp p, png_bytep data, png_size_t n) {
+  auto* out = static_cast<PngOut*>(png_get_io_ptr(p));
+  out->bytes.insert(out->bytes.end(), data, data + n);
+}
+void png_no_flush(png_structp) {}
+void png_quiet(png_structp, png_const_charp) {}
+
+// 8-bit RGB or RGBA rows, bottom row first (as VTK holds them), encoded as PNG in memory:
+// zlib level 2 and the Up filter only. libpng's default tries all five filters on every row;
+// for a render (large flat areas and smooth shading) Up alone is as small (57 against 58 KB at
+// 800x600) in less than half the time (4.0 against 9.4 ms; docs/performance.md). False if
+// libpng fails (it reports through longjmp, so nothing here may need a destructor).
+bool encode_png(const unsigned char* pixels, int width, int height, int components,
+                PngOut& out) {
+  png_structp p = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_quiet, png_quiet);
+  if (!p) return false;
+  png_infop info = png_create_info_struct(p);
+  if (!info || setjmp(png_jmpbuf(p))) {
+    png_destroy_write_struct(&p, &info);
+    return false;
+  }
+  png_set_write_fn(p, &out, png_append, png_no_flush);
+  png_set_compression_level(p, 2);
+  png_set_filter(p, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_IHDR(p, info, png_uint_32(width), png_uint_32(height), 8,
+               components == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_write_info(p, info);
+  const std::size_t stride = std::size_t(width) * std::size_t(components);
+  for (int y = height - 1; y >= 0; --y)
+    png_write_row(p, const_cast<png_bytep>(pixels + std::size_t(y) * stride));
+  png_write_end(p, info);
+  png_destroy_write_struct(&p, &info);
+  return true;
+}
+
 vtkSmartPointer<vtkWindowToImageFilter> grab(vtkRenderWindow* window) {
   auto g = vtkSmartPointer<vtkWindowToImageFilter>::New();
   g->SetInput(window);
@@ -48,10 +92,20 @@ void write_image(vtkImageData* image, const std::string& path) {
   // and none of VTK's or libpng's own messages about files.
   vtkUnsignedCharArray* bytes = nullptr;
   vtkSmartPointer<vtkImageWriter> writer;
-  if (ext == "png") {
+  int dims[3];
+  image->GetDimensions(dims);
+  auto* scalars = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int components = scalars ? scalars->GetNumberOfComponents() : 0;
+  if (ext == "png" && scalars && dims[2] == 1 && (components == 3 || components == 4) &&
+      scalars->GetNumberOfTuples() == vtkIdType(dims[0]) * dims[1]) {
+    PngOut out;
+    if (!encode_png(scalars->GetPointer(0), dims[0], dims[1], components, out))
+      throw OutputError(path, "libpng could not encode the image");
+    write_file_atomically(path, out.bytes.data(), out.bytes.size());
+    return;
+  }
+  if (ext == "png") {  // any other image (not a render): VTK's writer, at the same level
     auto png = vtkSmartPointer<vtkPNGWriter>::New();
-    // zlib level 2, not VTK's 5: an 800x600 render encodes in 9.5 ms instead of 12.8 ms for
-    // 57 KB instead of 42 KB (meshlit-bench pipeline prints every level; docs/performance.md).
     png->SetCompressionLevel(2);
     png->WriteToMemoryOn();
     png->SetInputData(image);

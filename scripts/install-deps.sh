@@ -8,6 +8,7 @@ packages=(
   libvtk9-dev          # VTK 9.1: readers (.vtp, .vtk), rendering pipeline, vtkPolyDataNormals peer
   libopenmesh-dev      # OpenMesh 9.0: the mesh
   libglm-dev           # GLM: the CPU lighting reference
+  libpng-dev           # PNG output (VTK's writer cannot choose libpng's row filter)
   libosmesa6-dev       # OSMesa (llvmpipe): offscreen rendering without X
   libgtest-dev         # GoogleTest
   libbenchmark-dev     # Google Benchmark

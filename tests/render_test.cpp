@@ -750,3 +750,40 @@ TEST(Translucency, aBackFaceTakesBackMaterialsAlpha) {
   const glm::ivec3 one = render(plane(), with(base)).image.at(80, 60);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(one[k], 0, 1.0) << k;
 }
+
+// meshlit's own PNG encoder (libpng, the Up filter): the file a render is written to reads back,
+// through VTK's reader, as the very pixels the window holds, rows in the same order. A
+// non-square size and a lit sphere off centre, so that a flipped or shifted row shows.
+TEST(PngOutput, aWrittenRenderReadsBackAsTheWindowsPixels) {
+  const Scene s = with(R"("size": [97, 61], "lights": [{"position": [1, 2, 3, 1]}],
+      "transform": [{"translate": [0.7, 0.4, 0]}])");
+  ExactSurface e = make_surface({Surface::sphere, 2, false, 1});
+  const LoadedMesh sphere = as_loaded(std::move(e.mesh), "sphere");
+  OffscreenContext context(s.width, s.height);
+  vtkGenericOpenGLRenderWindow* window = context.window();
+  window->SetMultiSamples(0);
+  SceneView view;
+  window->AddRenderer(view.renderer());
+  const Material front = resolve(Material{}, s.material);
+  view.set_mesh(sphere, s);
+  view.set_scene(s, front, resolve(front, s.back_material), true);
+  window->Render();
+  const std::vector<unsigned char> held = read_rgb(window);
+  const std::string path = ::testing::TempDir() + "pngOutput.png";
+  write_image(window, path);
+  vtkNew<vtkPNGReader> reader;
+  ASSERT_TRUE(reader->CanReadFile(path.c_str()));
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* b = reader->GetOutput();
+  ASSERT_EQ(b->GetDimensions()[0], s.width);
+  ASSERT_EQ(b->GetDimensions()[1], s.height);
+  ASSERT_EQ(b->GetNumberOfScalarComponents(), 3);
+  const auto* got = static_cast<const unsigned char*>(b->GetScalarPointer());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < held.size(); ++i) differ += got[i] != held[i];
+  EXPECT_EQ(differ, 0u) << "of " << held.size() << " bytes";
+  std::size_t lit = 0;
+  for (unsigned char c : held) lit += c != 0;
+  EXPECT_GT(lit, held.size() / 10) << "the sphere is not in view";
+}
