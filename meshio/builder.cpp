@@ -140,7 +140,9 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
     note(where() + " dropped: fewer than 3 distinct vertices");
     return;
   }
-  if (const long long twice = first_repeated_vertex(); twice >= 0) {
+  // With consecutive repeats gone (cyclically too), a triangle's three vertices are distinct:
+  // each pair is adjacent. Only longer faces need the search.
+  if (const long long twice = idx_.size() > 3 ? first_repeated_vertex() : -1; twice >= 0) {
     ++r.faces_dropped;
     note(where() + " dropped: vertex " + std::to_string(twice + index_base_) + " appears twice");
     return;
