@@ -1,6 +1,8 @@
 #include "lighting/vtk_scene.hpp"
 
 #include <csetjmp>
+#include <new>
+#include <vector>
 
 #include <png.h>
 #include <vtkImageData.h>
@@ -25,24 +27,40 @@ struct PngOut {
   std::vector<unsigned char> bytes;
 };
 
+// libpng's callbacks run inside its C frames: nothing may throw through them, so a failed
+// allocation becomes a libpng error, and an error jumps back to encode_png without a word
+// (libpng's default error handler would print it first).
+[[noreturn]] void png_fail(png_structp p, png_const_charp) {
+  png_longjmp(p, 1);
+}
+void png_quiet(png_structp, png_const_charp) {}
 void png_append(png_structp p, png_bytep data, png_size_t n) {
   auto* out = static_cast<PngOut*>(png_get_io_ptr(p));
-  out->bytes.insert(out->bytes.end(), data, data + n);
+  bool ok = true;
+  try {
+    out->bytes.insert(out->bytes.end(), data, data + n);
+  } catch (const std::bad_alloc&) {
+    ok = false;
+  }
+  if (!ok) png_fail(p, "out of memory");
 }
 void png_no_flush(png_structp) {}
-void png_quiet(png_structp, png_const_charp) {}
 
 // 8-bit RGB or RGBA rows, bottom row first (as VTK holds them), encoded as PNG in memory:
 // zlib level 2 and the Up filter only. libpng's default tries all five filters on every row;
 // for a render (large flat areas and smooth shading) Up alone is as small (57 against 58 KB at
 // 800x600) in less than half the time (4.0 against 9.4 ms; docs/performance.md). False if
 // libpng fails (it reports through longjmp, so nothing here may need a destructor).
-bool encode_png(const unsigned char* pixels, int width, int height, int components,
-                PngOut& out) {
-  png_structp p = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_quiet, png_quiet);
+bool encode_png(const unsigned char* const pixels, const int width, const int height,
+                const int components, PngOut& out) {
+  png_structp p = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_fail, png_quiet);
   if (!p) return false;
   png_infop info = png_create_info_struct(p);
-  if (!info || setjmp(png_jmpbuf(p))) {
+  if (!info) {
+    png_destroy_write_struct(&p, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(p))) {
     png_destroy_write_struct(&p, &info);
     return false;
   }

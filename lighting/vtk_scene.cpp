@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <optional>
 #include <set>
 #include <cmath>
 
@@ -87,6 +88,14 @@ struct SceneView::Impl {
   // Vertices no face uses, where the polydata holds face corners only: with the polydata's
   // points they are every vertex, for the 1e18 test.
   std::vector<Vec3d> unreferenced;
+  // The last exact 1e18 test: the model matrix and mesh it was for, and its result. The app
+  // calls set_scene at every edit; the vertices are gone through again only when these change.
+  struct Reach {
+    glm::dmat4 model;
+    unsigned mesh_generation;
+    double value;
+  };
+  std::optional<Reach> reach;
   std::optional<CameraInputs> camera_inputs;
 
   void upload(vtkShaderProgram* p);
@@ -350,18 +359,22 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   }
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
-  Bounds box{glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)};
-  for (const Vec3d& p : table.points) {
-    box.lo = glm::min(box.lo, glm::dvec3(p[0], p[1], p[2]));
-    box.hi = glm::max(box.hi, glm::dvec3(p[0], p[1], p[2]));
+  // Kept aside until nothing below can throw: a mesh refused here leaves the view as it was.
+  std::optional<Bounds> mesh_box;
+  if (!table.points.empty()) {
+    Bounds box{glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)};
+    for (const Vec3d& p : table.points) {
+      box.lo = glm::min(box.lo, glm::dvec3(p[0], p[1], p[2]));
+      box.hi = glm::max(box.hi, glm::dvec3(p[0], p[1], p[2]));
+    }
+    mesh_box = box;
   }
-  impl_->mesh_box = box;
-  impl_->unreferenced.clear();
+  std::vector<Vec3d> unreferenced;
   if (per_corner) {
     std::vector<char> used(table.vertex_count(), 0);
     for (const std::uint32_t v : table.corner_vertex) used[v] = 1;
     for (std::size_t v = 0; v < used.size(); ++v)
-      if (!used[v]) impl_->unreferenced.push_back(table.points[v]);
+      if (!used[v]) unreferenced.push_back(table.points[v]);
   }
   // Polygons as fans from their first vertex, as the contract has every renderer split them.
   std::vector<std::uint32_t>& first = impl_->face_first_triangle;
@@ -398,6 +411,9 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   tris->SetData(cell_offsets, connectivity);
   impl_->mesh_path = lm.path;
   ++impl_->mesh_generation;
+  impl_->mesh_box = mesh_box;
+  impl_->unreferenced = std::move(unreferenced);
+  impl_->reach.reset();
   impl_->polydata->SetPoints(points);
   impl_->polydata->GetPointData()->SetNormals(normals);
   impl_->polydata->SetPolys(tris);
@@ -431,7 +447,10 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   };
   double reach = std::max(max_abs(world.lo), max_abs(world.hi));
-  if (!(reach <= 1e18)) {
+  if (!(reach <= 1e18) && m.reach && m.reach->model == m.model &&
+      m.reach->mesh_generation == m.mesh_generation) {
+    reach = m.reach->value;
+  } else if (!(reach <= 1e18)) {
     reach = 0;
     auto take = [&](const double* q) {
       const glm::dvec3 p(m.model * glm::dvec4(q[0], q[1], q[2], 1));
@@ -441,6 +460,7 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     if (vtkPoints* pts = m.polydata->GetPoints())
       for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) take(pts->GetPoint(i));
     for (const Vec3d& p : m.unreferenced) take(p.data());
+    m.reach = Impl::Reach{m.model, m.mesh_generation, reach};
   }
   if (!(reach <= 1e18))
     throw InputError(m.mesh_path, "",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <thread>
 
@@ -351,6 +352,31 @@ void crease_slots(const FaceTable& t, const std::uint32_t* corner_file, double c
 
 }  // namespace
 
+namespace {
+// Runs `here` on this thread and `there` on a second one, and returns when both are done; an
+// exception from either (bad_alloc, in practice) comes out here once both have stopped, rather
+// than ending the process as one leaving a std::thread would.
+template <class A, class B>
+void in_parallel(A&& here, B&& there) {
+  std::exception_ptr failed_there;
+  std::thread second([&] {
+    try {
+      there();
+    } catch (...) {
+      failed_there = std::current_exception();
+    }
+  });
+  try {
+    here();
+  } catch (...) {
+    second.join();
+    throw;
+  }
+  second.join();
+  if (failed_there) std::rethrow_exception(failed_there);
+}
+}  // namespace
+
 template <class T>
 void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out) {
   using Vec = V3<T>;
@@ -565,13 +591,11 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
     // to that thread's malloc arena, where the main thread's next arrays cannot reuse it.
     sum2.reserve(slots);
     weight2.reserve(slots);
-    std::thread second(run_faces, nf / 2, nf, std::ref(sum2), std::ref(weight2));
-    run_faces(0, nf / 2, out.vertex, weight);
-    second.join();
+    in_parallel([&] { run_faces(0, nf / 2, out.vertex, weight); },
+                [&] { run_faces(nf / 2, nf, sum2, weight2); });
     std::vector<std::uint32_t> cancelled2;
-    std::thread other([&] { finish(slots / 2, slots, cancelled2); });
-    finish(0, slots / 2, cancelled);
-    other.join();
+    in_parallel([&] { finish(0, slots / 2, cancelled); },
+                [&] { finish(slots / 2, slots, cancelled2); });
     cancelled.insert(cancelled.end(), cancelled2.begin(), cancelled2.end());
   } else {
     run_faces(0, nf, out.vertex, weight);

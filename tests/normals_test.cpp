@@ -1049,6 +1049,9 @@ TEST(FaceTableFromTheReader, isTheHalfedgeWalkForEveryTestFile) {
     const LoadedMesh lm = read_mesh_file(test_file(name));
     ASSERT_EQ(lm.face_start.size(), lm.mesh.n_faces() + 1) << "the reader kept no record";
     const FaceTable recorded = face_table(lm), walked = face_table(lm.mesh);
+    // The record itself is the walk, and it is what the table holds.
+    EXPECT_EQ(lm.face_start, walked.face_start);
+    EXPECT_EQ(lm.corner_vertex, walked.corner_vertex);
     EXPECT_EQ(recorded.face_start, walked.face_start);
     EXPECT_EQ(recorded.corner_vertex, walked.corner_vertex);
     ASSERT_EQ(recorded.points.size(), walked.points.size());

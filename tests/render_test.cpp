@@ -787,3 +787,23 @@ TEST(PngOutput, aWrittenRenderReadsBackAsTheWindowsPixels) {
   for (unsigned char c : held) lit += c != 0;
   EXPECT_GT(lit, held.size() / 10) << "the sphere is not in view";
 }
+
+// The exact test's result is kept for the next set_scene (the app calls it at every edit), but
+// only for the same model matrix and mesh: a transform that carries a vertex past 1e18 is
+// refused on the same view, and the one before it is accepted again.
+TEST(FarMesh, theKeptResultIsForItsOwnTransformOnly) {
+  const LoadedMesh inside = mesh_from_polygons({{1e18, 0, 0}, {0, 1e18, 0}, {0, 0, 0}},
+                                               {{0, 1, 2}}, "inside");
+  auto scene = [](const char* transform) {
+    return scene_json(std::string(R"({"size": [64, 64], "transform": )") + transform + R"(,
+        "camera": {"position": [0, 0, 9e17], "focal_point": [0, 0, 0], "view_angle": 100}})");
+  };
+  const Scene turned = scene(R"([{"rotate": [45, 0, 0, 1]}])");
+  const Scene grown = scene(R"([{"scale": [1.5, 1, 1]}, {"rotate": [45, 0, 0, 1]}])");  // x 1.06e18
+  const Material front = resolve(Material{}, turned.material);
+  SceneView view;
+  view.set_mesh(inside, turned);
+  EXPECT_NO_THROW(view.set_scene(turned, front, front, true));
+  EXPECT_THROW(view.set_scene(grown, front, front, true), InputError);
+  EXPECT_NO_THROW(view.set_scene(turned, front, front, true));
+}
