@@ -12,6 +12,7 @@
 #include <vtkCell.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
+#include <vtkCullerCollection.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkTypeInt32Array.h>
@@ -223,6 +224,10 @@ SceneView::SceneView() : impl_(std::make_unique<Impl>()) {
   vtkNew<vtkLight> keep;
   keep->SetLightTypeToHeadlight();
   m.renderer->AddLight(keep);
+  // No culling: VTK's frustum culler skips an actor outside the view before its mapper runs,
+  // so no shader program is built and meshlit-shot took the valid scene for a failed build.
+  // The GPU clips what is out of view anyway, and the image is then the background.
+  m.renderer->GetCullers()->RemoveAllItems();
   m.on_update->SetClientData(&m);
   m.on_update->SetCallback([](vtkObject*, unsigned long, void* self, void* program) {
     static_cast<Impl*>(self)->upload(static_cast<vtkShaderProgram*>(program));

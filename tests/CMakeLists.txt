@@ -104,6 +104,10 @@ add_test(NAME shot_viewUpAlongFramedView COMMAND ${expect} 3 "view_up is paralle
 add_test(NAME shot_fileNormals COMMAND sh -c "$<TARGET_FILE:meshlit-normals> ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj -o ${out}/cube-vn.obj --crease 60 && env -u DISPLAY ${shot} ${out}/cube-vn.obj --vertex-normals file --size 64x48 -o ${out}/vn.png")
 add_test(NAME shot_fileNormalsMissing COMMAND ${expect} 3 "has none" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --vertex-normals file -o ${out}/x.png)
 set_tests_properties(shot_viewUpAlongFramedView shot_fileNormals shot_fileNormalsMissing PROPERTIES LABELS "cli;osmesa")
+# A valid scene whose mesh is out of view (the camera looks away, or the clipping range holds
+# none of it) renders the background and exits 0; the scenes are written by the test itself.
+add_test(NAME shot_meshOutOfViewRendersBackground COMMAND ${expect} 0 "" sh -c "printf '{\"camera\": {\"position\": [0, 0, 5], \"focal_point\": [0, 0, 10]}}' > ${out}/away.json && printf '{\"camera\": {\"clipping_range\": [0.1, 0.2]}}' > ${out}/clipped.json && env -u DISPLAY ${shot} --scene ${out}/away.json ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --size 64x48 -o ${out}/away.png && env -u DISPLAY ${shot} --scene ${out}/clipped.json ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --size 64x48 -o ${out}/clipped.png")
+set_tests_properties(shot_meshOutOfViewRendersBackground PROPERTIES LABELS "cli;osmesa")
 # Overlays (lighting/overlays.hpp, docs/inspection.md): image checks through OSMesa, and the
 # --show / --background flags of both tools.
 target_sources(render_tests PRIVATE overlay_test.cpp)

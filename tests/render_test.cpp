@@ -573,3 +573,29 @@ TEST(MovingLights, cameraLightsFollowTheEye) {
       EXPECT_GT(d, 5.0);
   }
 }
+
+// ---------------------------------------------------------------- a mesh out of view
+
+// A valid scene renders even where nothing of the mesh is in view: the image is the
+// background, and the program was built (VTK's frustum culler used to skip the actor, so no
+// program was built and meshlit-shot took it for a failed build, exit 4). Background
+// [0.2, 0.4, 0.6] -> 51, 102, 153 in every pixel.
+TEST(OutOfView, cameraLookingAwayOrClippingTheMeshRendersTheBackground) {
+  const char* cameras[] = {
+      R"("camera": {"position": [0, 0, 5], "focal_point": [0, 0, 10], "view_up": [0, 1, 0]})",
+      R"("camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+          "clipping_range": [0.1, 0.2]})",
+      R"("camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+          "clipping_range": [10, 20]})"};
+  for (const char* camera : cameras) {
+    SCOPED_TRACE(camera);
+    const Scene s = with(std::string(R"("background": [0.2, 0.4, 0.6], )") + camera);
+    const Render r = render(plane(), s);
+    EXPECT_GE(r.builds, 1) << "no shader program was built";
+    int off = 0;
+    for (int y = 0; y < r.image.h; ++y)
+      for (int x = 0; x < r.image.w; ++x)
+        if (r.image.at(x, y) != glm::ivec3(51, 102, 153)) ++off;
+    EXPECT_EQ(off, 0) << "pixels other than the background";
+  }
+}
