@@ -162,8 +162,9 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
     }
     auto mesh = std::make_shared<LoadedMesh>(read_mesh_file(mesh_path));
     if (orient_) orient_mesh(*mesh);
+    // --mtl only: the scene format's material defaults are OpenGL's, not the mesh file's.
     MaterialOverrides from_file;
-    if (!mesh->material_library.empty()) {
+    if (use_mtl_ && !mesh->material_library.empty()) {
       const std::string mtl = (fs::path(mesh_path).parent_path() / mesh->material_library).string();
       if (fs::exists(mtl)) from_file = read_mtl_file(mtl);
     }

@@ -80,6 +80,8 @@ class MainWindow : public QMainWindow {
   // on, each component's winding made coherent (meshio/orient.hpp). Returns the error, or "".
   std::string set_orient(bool on);
   bool orient() const { return orient_; }
+  // --mtl: an OBJ's material library fills the material of meshes opened after this.
+  void set_use_mtl(bool on) { use_mtl_ = on; }
   // Anti-aliasing: 0 (off) or 4 samples.
   void set_multisamples(int samples);
   int multisamples() const;
@@ -132,6 +134,7 @@ class MainWindow : public QMainWindow {
   QLabel* empty_text_ = nullptr;
   std::string mesh_path_;
   bool orient_ = false;
+  bool use_mtl_ = false;
   std::unique_ptr<Overlays> overlays_;
   OverlayFlags flags_;
   QLabel* probe_text_ = nullptr;

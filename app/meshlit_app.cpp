@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   std::string path, screenshot, window_image, show, background_text, diagnostic;
   std::optional<double> glyph_scale;
   int width = 0, height = 0, samples = 0;
-  bool orient = false;
+  bool orient = false, use_mtl = false;
   meshlit::CameraFlags camera_flags;
   // A number flag: the whole word must be a finite number.
   auto number = [](const char* flag, const char* text, std::optional<double>& out) {
@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
           "The scene format: docs/scene-format.md.\n"
           "  --orient               make each component's winding coherent (the panel's "
           "\"orient faces\")\n"
+          "  --mtl                  an OBJ's material library (mtllib) fills the material under\n"
+          "                         the scene's \"material\" (off: the format's defaults)\n"
           "  --samples N            anti-aliasing: 0 (off, the default) or 4 samples\n"
           "Keys: Help > Keys (F1) lists every one (docs/app.md); mouse: trackball camera.\n"
           "Exit codes: 0 ok, 2 usage, 3 bad input, 4 rendering failed, 1 the screenshot cannot be\n"
@@ -73,6 +75,8 @@ int main(int argc, char** argv) {
       return meshlit::kExitOk;
     } else if (a == "--orient") {
       orient = true;
+    } else if (a == "--mtl") {
+      use_mtl = true;
     } else if (a == "--samples" && i + 1 < argc) {
       const std::string n = argv[++i];
       if (n != "0" && n != "4") {
@@ -173,6 +177,7 @@ int main(int argc, char** argv) {
   window.set_background(background);
   window.set_camera_flags(camera_flags);
   window.set_orient(orient);
+  window.set_use_mtl(use_mtl);
   if (samples) window.set_multisamples(samples);
   if (width > 0) window.view_widget()->setFixedSize(width, height);
   window.resize(1100, 750);

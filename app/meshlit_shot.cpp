@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--background", o.background,
                  "R,G,B, each in [0, 1]: over the scene's background");
+  app.add_flag("--mtl", o.mtl,
+               "an OBJ's material library (mtllib) fills the material under the scene's "
+               "\"material\" (meshlit's extension; off: the format's defaults, "
+               "docs/scene-format.md)");
   app.add_flag("--no-specialize", o.no_specialize,
                "one shader holding every feature, for comparison");
   app.add_option("--dump-shaders", o.dump_dir,

@@ -136,9 +136,10 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   LoadedMesh& mesh = *loaded;
   if (o.orient) orient_mesh(mesh);
   const double read_ms = ms_since(t);
-  // An OBJ's material library fills the material; the scene's fields override it.
+  // With --mtl, an OBJ's material library fills the material and the scene's fields override
+  // it; without, the format's defaults stand (a reference renderer of the format ignores MTL).
   MaterialOverrides from_file;
-  if (!mesh.material_library.empty()) {
+  if (o.mtl && !mesh.material_library.empty()) {
     const std::string mtl = (fs::path(mesh_path).parent_path() / mesh.material_library).string();
     if (fs::exists(mtl))
       from_file = read_mtl_file(mtl);

@@ -28,6 +28,9 @@ struct ShotOptions {
   double glyph_scale = OverlayFlags{}.glyph_scale;
   int samples = 0, frames_turn = 0, frames_orbit = 0;
   bool no_specialize = false, stats = false, orient = false;
+  // --mtl: an OBJ's material library under the scene's material. Off by default: the scene
+  // format's material defaults are OpenGL's, whatever the mesh file names.
+  bool mtl = false;
 
   // Parsed by check():
   int width = 0, height = 0;  // 0: the scene's

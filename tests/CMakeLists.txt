@@ -108,6 +108,12 @@ set_tests_properties(shot_viewUpAlongFramedView shot_fileNormals shot_fileNormal
 # none of it) renders the background and exits 0; the scenes are written by the test itself.
 add_test(NAME shot_meshOutOfViewRendersBackground COMMAND ${expect} 0 "" sh -c "printf '{\"camera\": {\"position\": [0, 0, 5], \"focal_point\": [0, 0, 10]}}' > ${out}/away.json && printf '{\"camera\": {\"clipping_range\": [0.1, 0.2]}}' > ${out}/clipped.json && env -u DISPLAY ${shot} --scene ${out}/away.json ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --size 64x48 -o ${out}/away.png && env -u DISPLAY ${shot} --scene ${out}/clipped.json ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --size 64x48 -o ${out}/clipped.png")
 set_tests_properties(shot_meshOutOfViewRendersBackground PROPERTIES LABELS "cli;osmesa")
+# An OBJ's mtllib fills the material only under --mtl (meshlit's extension): pixels predicted
+# from the equation both ways, in meshlit-shot and (under Xvfb) in the app; both --help say so.
+add_test(NAME shot_mtlOnlyWithTheFlag COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mtl_opt_in_test.py ${shot})
+set_tests_properties(shot_mtlOnlyWithTheFlag PROPERTIES LABELS "cli;osmesa")
+add_test(NAME shot_helpNamesMtl COMMAND sh -c "${shot} --help | grep -q -- '--mtl' && $<TARGET_FILE:meshlit> --help | grep -q -- '--mtl'")
+set_tests_properties(shot_helpNamesMtl PROPERTIES LABELS cli)
 # Overlays (lighting/overlays.hpp, docs/inspection.md): image checks through OSMesa, and the
 # --show / --background flags of both tools.
 target_sources(render_tests PRIVATE overlay_test.cpp)
@@ -149,6 +155,9 @@ file(CHMOD ${xdg} PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 add_test(NAME app_referenceFromShot COMMAND env -u DISPLAY ${shot} --scene ${PROJECT_SOURCE_DIR}/data/scenes/teapot-brass.json --size 200x150 -o ${CMAKE_CURRENT_BINARY_DIR}/app-reference.png)
 add_test(NAME app_topReferenceFromShot COMMAND env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/quadtorus.obj --up +Z --view top --size 200x150 -o ${CMAKE_CURRENT_BINARY_DIR}/app-reference-top.png)
 set_tests_properties(app_referenceFromShot app_topReferenceFromShot PROPERTIES FIXTURES_SETUP app_reference LABELS "app;osmesa")
+add_test(NAME app_mtlOnlyWithTheFlag COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mtl_opt_in_test.py ${shot} $<TARGET_FILE:meshlit>)
+set_tests_properties(app_mtlOnlyWithTheFlag PROPERTIES LABELS app TIMEOUT 60
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${xdg}")
 add_test(NAME app_window COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:app_tests>)
 set_tests_properties(app_window PROPERTIES FIXTURES_REQUIRED app_reference LABELS app
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${xdg}")
@@ -362,7 +371,9 @@ input_test(in_infoLinkToAFileIsFollowed cli "ln -s ${cube} c.obj && ${expect} 0 
 input_test(in_shotSceneFifo "cli;osmesa" "mkfifo s.json && ${expect} 3 's.json: is not a regular file (a FIFO)' ${shot} ${cube} --scene s.json -o x.png && ! test -e x.png")
 input_test(in_shotSceneDevZero "cli;osmesa" "${expect} 3 '/dev/zero: is not a regular file (a character device)' ${shot} ${cube} --scene /dev/zero -o x.png")
 input_test(in_shotSceneDirectory "cli;osmesa" "mkdir s.json && ${expect} 3 's.json: is a directory' ${shot} ${cube} --scene s.json -o x.png")
-input_test(in_shotMtlFifo "cli;osmesa" "printf 'mtllib m.mtl\\nv 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n' > t.obj && mkfifo m.mtl && ${expect} 3 'm.mtl: is not a regular file (a FIFO)' ${shot} t.obj -o x.png")
+input_test(in_shotMtlFifo "cli;osmesa" "printf 'mtllib m.mtl\\nv 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n' > t.obj && mkfifo m.mtl && ${expect} 3 'm.mtl: is not a regular file (a FIFO)' ${shot} --mtl t.obj -o x.png")
+# Without --mtl the material library is not opened at all: the same FIFO is no error.
+input_test(in_shotMtlFifoIgnoredWithoutMtl "cli;osmesa" "printf 'mtllib m.mtl\\nv 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n' > t.obj && mkfifo m.mtl && ${expect} 0 '' ${shot} t.obj -o x.png")
 input_test(in_shotSceneOver16MiB "cli;osmesa" "head -c 17825792 /dev/zero | tr '\\0' ' ' > big.json && ${expect} 3 'big.json: is 17825792 bytes, more than the 16 MiB meshlit reads for this kind of file' ${shot} ${cube} --scene big.json -o x.png")
 input_test(in_appFifo app "mkfifo f.obj && xvfb-run -a -s '-screen 0 1280x1024x24' ${expect} 3 'f.obj: is not a regular file (a FIFO)' $<TARGET_FILE:meshlit> --screenshot x.png f.obj")
 set_tests_properties(in_appFifo PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${xdg}" TIMEOUT 60)
