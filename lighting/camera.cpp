@@ -47,6 +47,10 @@ Bounds transformed_bounds(const Bounds& b, const glm::dmat4& m) {
   return out;
 }
 
+bool view_up_parallel(const glm::dvec3& direction, const glm::dvec3& view_up) {
+  return glm::length(glm::cross(unit(direction), unit(view_up))) <= kViewUpMinSine;
+}
+
 CameraPose close_up(const CameraPose& now, const Bounds& box, double min_radius, int width,
                     int height) {
   CameraPose out = now;
@@ -105,8 +109,7 @@ CameraPose resolve_camera(const Camera& camera, const Bounds& b, int width, int 
   if (d == glm::dvec3(0))
     throw InputError(file, camera.position ? "camera.position" : "camera.focal_point",
                      "the camera position is at the focal point");
-  const glm::dvec3 dn = unit(d);
-  if (glm::length(glm::cross(dn, pose.view_up)) <= 1e-12)
+  if (view_up_parallel(d, pose.view_up))
     throw InputError(file, "camera.view_up", "view_up is parallel to the view direction");
 
   // Azimuth, elevation, zoom, in that order.

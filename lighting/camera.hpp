@@ -48,6 +48,16 @@ struct CameraPose {
 CameraPose resolve_camera(const Camera& camera, const Bounds& world_bounds, int width, int height,
                           const std::string& scene_file);
 
+// A view-up counts as parallel to the view direction where the sine of the angle between them
+// is at most this. The camera's right axis is their cross product: at a sine s it keeps about
+// 16 + log10(s) of double's digits, so below 1e-9 less than float's 7 (what the GPU draws
+// with) would be left and the image's roll would be rounding's choice.
+constexpr double kViewUpMinSine = 1e-9;
+// Whether the non-zero, finite `direction` and `view_up` are parallel by kViewUpMinSine,
+// measured on unit vectors made by the largest component first, so that no scale of either
+// (1e300, 1e-300, subnormal) overflows or underflows.
+bool view_up_parallel(const glm::dvec3& direction, const glm::dvec3& view_up);
+
 // A close-up of `box` (world coordinates) for the Diagnostics panel: the camera keeps its
 // direction of view, its up vector and its angle, and moves so that the box's centre is the
 // focal point and a sphere of radius max(1.5·r, min_radius), r half the box's diagonal, just

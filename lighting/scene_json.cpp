@@ -244,14 +244,12 @@ Camera parse_camera(const Node& n) {
   within_reach("focal_point", c.focal_point);
   if (c.position && c.focal_point && *c.position == *c.focal_point)
     n.at("focal_point").fail("a focal point away from the camera position");
-  if (c.position && c.focal_point && c.view_up) {
-    const glm::dvec3 d = *c.focal_point - *c.position, u = *c.view_up;
-    const glm::dvec3 x(d.y * u.z - d.z * u.y, d.z * u.x - d.x * u.z, d.x * u.y - d.y * u.x);
-    const double dl = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z),
-                 ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
-    if (std::sqrt(x.x * x.x + x.y * x.y + x.z * x.z) <= 1e-12 * dl * ul)
-      n.at("view_up").fail("a view-up direction not parallel to the view direction");
-  }
+  // On unit vectors (camera.hpp): the raw ones' cross product and lengths overflowed for a
+  // view-up of 1e300 and underflowed for 1e-300, refusing both.
+  if (c.position && c.focal_point && c.view_up &&
+      view_up_parallel(*c.focal_point - *c.position, *c.view_up))
+    n.at("view_up").fail("a view-up direction not parallel to the view direction (the sine of "
+                         "the angle between them above 1e-9)");
   return c;
 }
 

@@ -357,3 +357,82 @@ TEST(Mtl, badValuesNameTheLine) {
   EXPECT_THROW(parse_mtl("newmtl a\nKs 1.5 0 0\n", "m.mtl"), InputError);
   EXPECT_THROW(parse_mtl("newmtl a\nNs high\n", "m.mtl"), InputError);
 }
+
+// The view-up against the view direction, at every scale a double holds: parallel is a sine of
+// the angle between them of at most 1e-9 (docs/scene-format.md), whatever their lengths. Each
+// case's sine is worked out by hand in its comment; the camera looks down -z from (0, 0, 5)
+// unless it says otherwise.
+struct ViewUpCase {
+  const char* name;
+  const char* camera;  // the camera object
+  bool parallel;
+};
+
+const ViewUpCase kViewUpCases[] = {
+    // (1, 1, 0)/sqrt(2) against (0, 0, -1): sine 1. The raw cross product of 1e300s overflowed.
+    {"hugeUp", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1e300, 1e300, 0])",
+     false},
+    // The same direction at 1e-300: the raw products underflowed to 0.
+    {"tinyUp", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1e-300, 1e-300, 0])",
+     false},
+    // The smallest subnormal along x: sine 1.
+    {"subnormalUp", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [5e-324, 0, 0])",
+     false},
+    // Near double's largest in every component: (1, 1, 1)/sqrt(3), sine sqrt(2/3).
+    {"maximalUp",
+     R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1.7e308, 1.7e308, 1.7e308])",
+     false},
+    // (1e-8, 0, 1): sine 1e-8 / sqrt(1 + 1e-16) = 1e-8, above 1e-9.
+    {"offBy1e-8", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1e-8, 0, 1])",
+     false},
+    // (1e-10, 0, 1): sine 1e-10, below 1e-9: parallel.
+    {"offBy1e-10", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1e-10, 0, 1])",
+     true},
+    // (1e-13, 0, 1), the audit's case: sine 1e-13, parallel.
+    {"offBy1e-13", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1e-13, 0, 1])",
+     true},
+    // Exactly along the view, at three scales.
+    {"alongAtTwo", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 0, 2])", true},
+    {"alongAt1e300", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 0, -1e300])",
+     true},
+    {"alongAt1e-300", R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 0, 1e-300])",
+     true},
+    // (1e300, 0, 1e308): sine 1e-8 at the top of the range, not parallel; (1e-310, 0, 1e-300):
+    // sine 1e-10 among subnormals, parallel.
+    {"offBy1e-8Huge",
+     R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1e300, 0, 1e308])", false},
+    {"offBy1e-10Tiny",
+     R"("position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [1e-310, 0, 1e-300])", true},
+    // A view 2e18 long along x, up y: sine 1.
+    {"longView",
+     R"("position": [1e18, 0, 0], "focal_point": [-1e18, 0, 0], "view_up": [0, 1, 0])", false},
+    // A view 1e-300 long, (1, 1, 0) direction, up (1, 1, 1e-12): sine about 1e-12/sqrt(2).
+    {"tinyViewNearlyAlong",
+     R"("position": [0, 0, 0], "focal_point": [1e-300, 1e-300, 0], "view_up": [1, 1, 1e-12])",
+     true},
+};
+
+class ViewUpTest : public ::testing::TestWithParam<ViewUpCase> {};
+
+TEST_P(ViewUpTest, isParallelOnlyWithinTheTolerance) {
+  const std::string text = std::string(R"({"camera": {)") + GetParam().camera + "}}";
+  if (!GetParam().parallel) {
+    EXPECT_NO_THROW(parse(text));
+    return;
+  }
+  try {
+    parse(text);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "camera.view_up");
+    EXPECT_NE(std::string(e.what()).find("not parallel"), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, ViewUpTest, ::testing::ValuesIn(kViewUpCases),
+                         [](const ::testing::TestParamInfo<ViewUpCase>& i) {
+                           std::string n = i.param.name;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
