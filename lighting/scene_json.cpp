@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <initializer_list>
+#include <memory>
 
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -292,10 +293,24 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 // nlohmann keeps the last of two equal keys; the contract makes a key given twice an error.
 // Its parser callback sees every key, container and value as they are read: a stack of the
 // open containers (the keys seen in each object, the element count of each array) names the
-// JSON path of a repeated key.
+// JSON path of a repeated key. The stack is shared by the copies (nlohmann keeps a copy of
+// the callback): after the parser gives up on a number beyond a double, it still says where.
 class DuplicateKeys {
  public:
-  explicit DuplicateKeys(const std::string& file) : file_(&file) {}
+  explicit DuplicateKeys(const std::string& file)
+      : file_(&file), stack_(std::make_shared<std::vector<Container>>()), open_(*stack_) {}
+  DuplicateKeys(const DuplicateKeys& o) : file_(o.file_), stack_(o.stack_), open_(*stack_) {}
+  DuplicateKeys& operator=(const DuplicateKeys&) = delete;
+  // The path of the value being read when the parser stopped: the innermost array's element
+  // is one past those counted, since a number is counted only once it has been read.
+  std::string reading_path() const {
+    std::string p;
+    for (std::size_t i = 0; i < open_.size(); ++i)
+      p += open_[i].array
+               ? "[" + std::to_string(open_[i].index + (i + 1 == open_.size() ? 1 : 0)) + "]"
+               : (p.empty() ? "" : ".") + open_[i].key;
+    return p.empty() ? "(top level)" : p;
+  }
   bool operator()(int, Json::parse_event_t event, Json& parsed) {
     using E = Json::parse_event_t;
     switch (event) {
@@ -342,7 +357,8 @@ class DuplicateKeys {
     return p + (p.empty() ? "" : ".") + last;
   }
   const std::string* file_;
-  std::vector<Container> open_;
+  std::shared_ptr<std::vector<Container>> stack_;
+  std::vector<Container>& open_;
 };
 
 }  // namespace
@@ -393,8 +409,9 @@ void check_shape(const std::string& text, const std::string& file) {
 Scene parse_scene(const std::string& text, const std::string& file) {
   check_shape(text, file);
   Json root;
+  const DuplicateKeys keys(file);
   try {
-    root = Json::parse(text, DuplicateKeys(file));
+    root = Json::parse(text, keys);
   } catch (const Json::parse_error& e) {
     std::string why = e.what();
     const std::size_t colon = why.rfind(": ");
@@ -402,7 +419,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     throw InputError(file, line_and_column(text, e.byte ? e.byte - 1 : 0),
                      "not valid JSON: " + why);
   } catch (const Json::out_of_range&) {  // nlohmann's number overflow (e.g. 1e999)
-    throw InputError(file, "", "a number is out of the range of a double");
+    throw InputError(file, keys.reading_path(),
+                     "a number is out of the range of a double (expected a finite number)");
   }
   const Node n(root, "", file);
   n.object({"mesh", "size", "background", "camera", "transform", "shading", "specular", "normals",

@@ -234,7 +234,24 @@ const BadScene kBadScenes[] = {
     {"shininessString", R"({"material": {"shininess": "high"}})", "material.shininess", "a number"},
     {"backMaterialUnknownKey", R"({"back_material": {"colour": [1, 1, 1, 1]}})",
      "back_material.colour", "unknown key"},
-    {"numberTooBigIsNotFinite", R"({"material": {"shininess": 1e999}})", "", "out of the range"},
+    // A number beyond a double is named by the path of the value the parser stopped in.
+    {"numberTooBigIsNotFinite", R"({"material": {"shininess": 1e999}})", "material.shininess",
+     "out of the range"},
+    {"numberTooBigInASpot", R"({"lights": [{"spot": {"cutoff": 1e999}}]})",
+     "lights[0].spot.cutoff", "out of the range"},
+    {"numberTooBigInAnArray", R"({"background": [0, -1e999, 0]})", "background[1]",
+     "out of the range"},
+    {"numberTooBigFirstInAnArray", R"({"background": [1e999, 0, 0]})", "background[0]",
+     "out of the range"},
+    {"numberTooBigAfterObjects",
+     R"({"lights": [{}, {"frame": "world", "position": [0, 0, 1e400, 1]}]})",
+     "lights[1].position[2]", "out of the range"},
+    {"numberTooBigAfterAStep",
+     R"({"transform": [{"scale": [1, 1, 1]}, {"translate": [1e999, 0, 0]}]})",
+     "transform[1].translate[0]", "out of the range"},
+    {"numberTooBigAfterANestedArray", R"({"size": [[1, 2], 1e999]})", "size[1]",
+     "out of the range"},
+    {"numberTooBigAtTheTop", "1e999", "(top level)", "out of the range"},
     {"nullValue", R"({"two_sided": null})", "two_sided", "true or false"},
     {"lightBeyondSinglePrecision", R"({"lights": [{"position": [1e19, 0, 0, 1]}]})",
      "lights[0].position", "within 1e18"},
@@ -264,6 +281,16 @@ INSTANTIATE_TEST_SUITE_P(Cases, BadSceneTest, ::testing::ValuesIn(kBadScenes),
                          [](const ::testing::TestParamInfo<BadScene>& i) {
                            return std::string(i.param.name);
                          });
+
+TEST(SceneRead, anIntegerOfFourHundredDigitsIsNamedByItsPath) {
+  try {
+    parse(R"({"camera": {"zoom": 1)" + std::string(400, '0') + "}}");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "camera.zoom") << e.what();
+    EXPECT_NE(e.cause().find("out of the range"), std::string::npos) << e.what();
+  }
+}
 
 TEST(SceneRead, bytesAfterANulAreAnError) {
   // nlohmann would stop at the NUL and read {"size": [64, 48]} alone.
