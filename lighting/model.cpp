@@ -63,6 +63,21 @@ double cos_degrees(double degrees) {
   return std::cos(glm::radians(degrees));
 }
 
+namespace {
+// A direction through a matrix's linear part. A direction carries no scale, so the vector is
+// made unit and the matrix divided by its largest entry first: the product then stays finite
+// for any finite input ([1.5e308, 1.5e308, -1e308] through V or V·M overflowed to inf and
+// normalized to NaN). Same direction as A·d, to rounding.
+glm::dvec3 direction_through(const glm::dmat4& m, const glm::dvec3& d) {
+  glm::dmat3 a(m);
+  double big = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) big = std::max(big, std::abs(a[c][r]));
+  if (big > 0 && std::isfinite(big)) a /= big;
+  return safe_normalize(a * safe_normalize(d));
+}
+}  // namespace
+
 std::vector<EyeLight> eye_lights(const std::vector<Light>& lights, const glm::dmat4& view,
                                  const glm::dmat4& model) {
   std::vector<EyeLight> out;
@@ -73,7 +88,7 @@ std::vector<EyeLight> eye_lights(const std::vector<Light>& lights, const glm::dm
     EyeLight e;
     e.at_infinity = l.position.w == 0;
     if (e.at_infinity) {
-      e.direction = safe_normalize(glm::dmat3(to_eye) * glm::dvec3(l.position));
+      e.direction = direction_through(to_eye, glm::dvec3(l.position));
     } else {
       const glm::dvec4 p = to_eye * (l.position / l.position.w);
       e.position = glm::dvec3(p) / p.w;
@@ -84,7 +99,7 @@ std::vector<EyeLight> eye_lights(const std::vector<Light>& lights, const glm::dm
     e.attenuation = l.attenuation;
     if (l.spot) {
       e.spot = true;
-      e.spot_direction = safe_normalize(glm::dmat3(to_eye) * l.spot->direction);
+      e.spot_direction = direction_through(to_eye, l.spot->direction);
       e.spot_cos_cutoff = cos_degrees(l.spot->cutoff_degrees);
       e.spot_exponent = l.spot->exponent;
     }

@@ -31,6 +31,11 @@ using M4 = glm::dmat4;
 constexpr double kPi = 3.14159265358979323846;
 inline double rad(double degrees) { return degrees * kPi / 180; }
 inline V3 unit(const V3& v) { return v / std::sqrt(glm::dot(v, v)); }
+// A direction of any finite size made unit: divided by its largest component first, so that
+// squaring neither overflows (1e308) nor underflows (1e-310).
+inline V3 direction(const V3& v) {
+  return unit(v / std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}));
+}
 
 // Rotation by `degrees` about `axis`, right-handed, as a matrix written out term by term.
 inline M4 rotation(double degrees, V3 axis) {
@@ -155,14 +160,14 @@ inline std::vector<meshlit::EyeLight> eye_lights(const std::vector<meshlit::Ligh
     e.at_infinity = l.position.w == 0;
     const glm::dmat3 linear(to_eye);
     if (e.at_infinity)
-      e.direction = unit(linear * V3(l.position));
+      e.direction = direction(linear * direction(V3(l.position)));
     else
       e.position = V3(to_eye * glm::dvec4(V3(l.position) / l.position.w, 1));
     e.ambient = l.ambient, e.diffuse = l.diffuse, e.specular = l.specular;
     e.attenuation = l.attenuation;
     if (l.spot) {
       e.spot = true;
-      e.spot_direction = unit(linear * l.spot->direction);
+      e.spot_direction = direction(linear * direction(l.spot->direction));
       e.spot_cos_cutoff = l.spot->cutoff_degrees == 90 ? 0 : std::cos(rad(l.spot->cutoff_degrees));
       e.spot_exponent = l.spot->exponent;
     }

@@ -266,3 +266,43 @@ TEST(ExactSphere, centrePixelCoverageAndSelfError) {
   rgb[3 * c] = static_cast<unsigned char>(rgb[3 * c] + 40);  // one wrong pixel shows in the mean
   EXPECT_GT(image_error(rgb, im, nullptr).first, mean);
 }
+
+// Directions (w = 0 positions, spot directions) at the ends of double's range: only their
+// direction matters, so nothing may overflow on the way to eye coordinates. Predicted by hand:
+// the camera at (0, 0, 10) looking at the origin with up +y makes eye = world - (0, 0, 10), so
+// a world direction is its own eye direction; the object turned 90 degrees about z takes
+// (x, y, z) to (-y, x, z); scaled by (2, 1, 1) it takes (x, y, z) to (2x, y, z).
+TEST(Frames, hugeAndTinyDirectionsKeepTheirDirection) {
+  const glm::dmat4 view = view_matrix({0, 0, 10}, {0, 0, 0}, {0, 1, 0});
+  struct Case {
+    LightFrame frame;
+    std::vector<TransformStep> transform;
+    glm::dvec3 direction, want;  // want: not yet unit
+  };
+  const TransformStep turn{TransformStep::Kind::rotate, {90, 0, 0, 1}};
+  const TransformStep stretch{TransformStep::Kind::scale, {2, 1, 1, 0}};
+  const TransformStep huge{TransformStep::Kind::scale, {1e300, 1e300, 1e300, 0}};
+  const Case cases[] = {
+      {LightFrame::world, {}, {1.5e308, 1.5e308, -1e308}, {1.5, 1.5, -1}},
+      {LightFrame::camera, {}, {-1.7e308, 1.7e308, 1.7e308}, {-1, 1, 1}},
+      {LightFrame::object, {turn}, {1.5e308, 1e308, -1e308}, {-1, 1.5, -1}},
+      {LightFrame::object, {stretch}, {1e308, 1e308, 0}, {2, 1, 0}},
+      // The matrix's scale overflows with the vector's: 1e300 * 1e308.
+      {LightFrame::object, {huge}, {1e308, 0, 1e308}, {1, 0, 1}},
+      {LightFrame::world, {}, {5e-324, 0, -5e-324}, {1, 0, -1}},
+      {LightFrame::object, {turn}, {1e-310, 2e-310, 0}, {-2, 1, 0}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(testing::Message() << c.direction.x << ", " << c.direction.y << ", "
+                                    << c.direction.z);
+    Light at_infinity, spotlight;
+    at_infinity.frame = spotlight.frame = c.frame;
+    at_infinity.position = glm::dvec4(c.direction, 0);
+    spotlight.position = {0, 0, 1, 1};
+    spotlight.spot = Spotlight{c.direction, 30, 1};
+    const auto e = eye_lights({at_infinity, spotlight}, view, model_matrix(c.transform));
+    const glm::dvec3 want = c.want / std::sqrt(glm::dot(c.want, c.want));
+    EXPECT_NEAR(glm::distance(e[0].direction, want), 0, 1e-15);
+    EXPECT_NEAR(glm::distance(e[1].spot_direction, want), 0, 1e-15);
+  }
+}

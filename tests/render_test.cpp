@@ -211,6 +211,10 @@ const PlaneCase kPlaneCases[] = {
      R"("lights": [{"position": [0.2, 0.3, 1, 0], "attenuation": [0, 0, 100]}])"},
     {"shininessBeyondFloat",
      R"("lights": [{"position": [0.1, 0.1, 1, 0]}], "material": {"specular": [1, 1, 1, 1], "shininess": 1e300})"},
+    // Directions near double's largest, in the frame of an object scaled by 2 (so that M·d
+    // overflows): only their direction may reach the GPU, never inf or NaN.
+    {"directionsNearDoublesLargest",
+     R"("transform": [{"scale": [2, 2, 2]}], "lights": [{"position": [1e308, 5e307, 1.5e308, 0], "frame": "object"}, {"position": [0, 0.1, 1, 1], "frame": "object", "spot": {"direction": [1e307, -1e307, -1.7e308], "cutoff": 30, "exponent": 2}}])"},
     {"attenuationTiny",
      R"("lights": [{"position": [0.3, 0.2, 1, 1], "attenuation": [1e-300, 0, 0]}])"},
     {"spotCutoffNearlyNinety",
