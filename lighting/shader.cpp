@@ -41,7 +41,7 @@ std::string shade_function(const ShaderPlan& plan, const SidePlan& side, const s
   const std::string u = "meshlit" + name;
   o << "vec3 meshlitShade" << name << "(vec3 P, vec3 n) {\n  vec3 c = vec3(0.0);\n";
   if (side.emissive) o << "  c += " << u << "Emissive;\n";
-  if (side.global_ambient) o << "  c += " << u << "Ambient.rgb * meshlitGlobalAmbient;\n";
+  if (side.global_ambient) o << "  c += " << u << "GlobalAmbient;\n";
   if (side.any_specular()) o << "  vec3 v = meshlitViewVector(P, n);\n";
   for (std::size_t i = 0; i < side.lights.size(); ++i) {
     const LightPlan& l = side.lights[i];
@@ -62,12 +62,11 @@ std::string shade_function(const ShaderPlan& plan, const SidePlan& side, const s
                 k + ", meshlitSpotCosCutoff" + k + ", meshlitSpotExponent" + k + ")";
     if (l.diffuse || l.specular) o << "    float nl = dot(n, l);\n";
     o << "    vec3 term = vec3(0.0);\n";
-    if (l.ambient) o << "    term += " << u << "Ambient.rgb * meshlitLightAmbient" << k << ";\n";
-    if (l.diffuse)
-      o << "    term += max(nl, 0.0) * " << u << "Diffuse.rgb * meshlitLightDiffuse" << k << ";\n";
+    if (l.ambient) o << "    term += " << u << "LightAmbient" << k << ";\n";
+    if (l.diffuse) o << "    term += max(nl, 0.0) * " << u << "LightDiffuse" << k << ";\n";
     if (l.specular)
       o << "    if (nl > 0.0) term += meshlitSpecular(n, l, v, " << u << "Shininess) * " << u
-        << "Specular.rgb * meshlitLightSpecular" << k << ";\n";
+        << "LightSpecular" << k << ";\n";
     o << "    c += " << (factor.empty() ? "" : factor + " * ") << "term;\n  }\n";
   }
   o << "  return c;\n}\n";
@@ -75,20 +74,24 @@ std::string shade_function(const ShaderPlan& plan, const SidePlan& side, const s
   return o.str();
 }
 
-void side_uniforms(const SidePlan& side, const std::string& name, std::vector<std::string>& u) {
-  bool ambient = side.global_ambient, diffuse = false, specular = false;
+// A side's uniforms. The colour products (a_m·A_global, and per light a_m·a_i, d_m·d_i, s_m·s_i)
+// are formed in double on the CPU (vtk_scene.cpp): a light brighter than float's range times a
+// material channel of 0 made 0 * inf = NaN on the GPU.
+void side_uniforms(const SidePlan& side, const std::string& name, const std::string& arr,
+                   std::ostringstream& o) {
+  bool ambient = false, diffuse = false, specular = false;
   for (const LightPlan& l : side.lights) {
     ambient = ambient || l.ambient;
     diffuse = diffuse || l.diffuse;
     specular = specular || l.specular;
   }
-  if (side.emissive) u.push_back("meshlit" + name + "Emissive");
-  if (ambient) u.push_back("meshlit" + name + "Ambient");
-  if (diffuse) u.push_back("meshlit" + name + "Diffuse");
-  if (specular) {
-    u.push_back("meshlit" + name + "Specular");
-    u.push_back("meshlit" + name + "Shininess");
-  }
+  const std::string u = "uniform vec3 meshlit" + name;
+  if (side.emissive) o << u << "Emissive;\n";
+  if (side.global_ambient) o << u << "GlobalAmbient;\n";
+  if (ambient) o << u << "LightAmbient" << arr << ";\n";
+  if (diffuse) o << u << "LightDiffuse" << arr << ";\n";
+  if (specular)
+    o << u << "LightSpecular" << arr << ";\nuniform float meshlit" << name << "Shininess;\n";
 }
 
 // Uniform declarations and the term functions the plan needs, for the stage that lights.
@@ -96,17 +99,13 @@ std::string declarations(const ShaderPlan& plan) {
   std::ostringstream o;
   const std::size_t n = plan.light_count;
   const std::string arr = "[" + std::to_string(n) + "]";
-  bool point = false, attenuated = false, spot = false, ambient = false, diffuse = false,
-       specular = false,
-       global_ambient = plan.front.global_ambient || (plan.two_sided && plan.back.global_ambient);
+  bool point = false, attenuated = false, spot = false, specular = false;
   for (const SidePlan* side : {&plan.front, &plan.back}) {
     if (side == &plan.back && !plan.two_sided) continue;
     for (const LightPlan& l : side->lights) {
       point = point || l.point;
       attenuated = attenuated || l.attenuated;
       spot = spot || l.spot;
-      ambient = ambient || l.ambient;
-      diffuse = diffuse || l.diffuse;
       specular = specular || l.specular;
     }
   }
@@ -114,22 +113,12 @@ std::string declarations(const ShaderPlan& plan) {
   if (n > 0)
     o << "uniform vec3 meshlitLightPosition" << arr
       << ";  // eye coords: a point, or the unit direction to it\n";
-  if (ambient) o << "uniform vec3 meshlitLightAmbient" << arr << ";\n";
-  if (diffuse) o << "uniform vec3 meshlitLightDiffuse" << arr << ";\n";
-  if (specular) o << "uniform vec3 meshlitLightSpecular" << arr << ";\n";
   if (attenuated) o << "uniform vec3 meshlitLightAttenuation" << arr << ";\n";
   if (spot)
     o << "uniform vec3 meshlitSpotDirection" << arr << ";\nuniform float meshlitSpotCosCutoff"
       << arr << ";\nuniform float meshlitSpotExponent" << arr << ";\n";
-  if (global_ambient) o << "uniform vec3 meshlitGlobalAmbient;\n";
-  std::vector<std::string> mats;
-  side_uniforms(plan.front, "Front", mats);
-  if (plan.two_sided) side_uniforms(plan.back, "Back", mats);
-  for (const std::string& m : mats) {
-    const bool scalar = m.size() > 9 && m.compare(m.size() - 9, 9, "Shininess") == 0;
-    const bool rgb = m.size() > 8 && m.compare(m.size() - 8, 8, "Emissive") == 0;
-    o << "uniform " << (scalar ? "float " : rgb ? "vec3 " : "vec4 ") << m << ";\n";
-  }
+  side_uniforms(plan.front, "Front", arr, o);
+  if (plan.two_sided) side_uniforms(plan.back, "Back", arr, o);
   o << glsl::safe_normalize;
   if (specular)
     o << glsl::view_vector

@@ -31,6 +31,7 @@
 #include <vtkShaderProgram.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtk_glew.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -104,14 +105,32 @@ void set1(vtkShaderProgram* p, const char* name, const std::vector<double>& v) {
   std::vector<float> a(v.begin(), v.end());
   if (!v.empty()) p->SetUniform1fv(name, int(v.size()), a.data());
 }
-void set_material(vtkShaderProgram* p, const std::string& side, const Material& m) {
-  auto rgba = [](const Rgba& c) { return std::array<float, 4>{f(c.r), f(c.g), f(c.b), f(c.a)}; };
-  const std::array<float, 4> a = rgba(m.ambient), d = rgba(m.diffuse), s = rgba(m.specular);
+// Beyond float's range a colour product would be inf on the GPU (and 0 * inf = NaN); any
+// product this large saturates wherever it is not attenuated away (docs/scene-format.md).
+constexpr double kMaxProduct = 1e30;
+glm::dvec3 product(const Rgba& a, const Rgba& b, double scale) {
+  const glm::dvec3 p = glm::dvec3(a) * glm::dvec3(b) / scale;
+  return glm::min(p, glm::dvec3(kMaxProduct));
+}
+// A side's colour products, formed in double: a_m·A_global, and per light a_m·a_i, d_m·d_i,
+// s_m·s_i divided by the light's attenuation scale (its coefficients are divided by the same).
+void set_material(vtkShaderProgram* p, const std::string& side, const Material& m,
+                  const Rgba& global_ambient, const std::vector<EyeLight>& lights,
+                  const std::vector<double>& scale) {
   const float e[3] = {f(m.emissive.r), f(m.emissive.g), f(m.emissive.b)};
   // Setting a uniform the compiler dropped is harmless: VTK looks it up and skips it.
-  p->SetUniform4f(("meshlit" + side + "Ambient").c_str(), a.data());
-  p->SetUniform4f(("meshlit" + side + "Diffuse").c_str(), d.data());
-  p->SetUniform4f(("meshlit" + side + "Specular").c_str(), s.data());
+  const glm::dvec3 ga = product(m.ambient, global_ambient, 1);
+  const float g[3] = {f(ga.x), f(ga.y), f(ga.z)};
+  p->SetUniform3f(("meshlit" + side + "GlobalAmbient").c_str(), g);
+  std::vector<glm::dvec3> ambient, diffuse, specular;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    ambient.push_back(product(m.ambient, lights[i].ambient, scale[i]));
+    diffuse.push_back(product(m.diffuse, lights[i].diffuse, scale[i]));
+    specular.push_back(product(m.specular, lights[i].specular, scale[i]));
+  }
+  set3(p, ("meshlit" + side + "LightAmbient").c_str(), ambient);
+  set3(p, ("meshlit" + side + "LightDiffuse").c_str(), diffuse);
+  set3(p, ("meshlit" + side + "LightSpecular").c_str(), specular);
   p->SetUniform3f(("meshlit" + side + "Emissive").c_str(), e);
   // Past float's range the shader's pow() would make 0 * inf = NaN where n.h = 1; any exponent
   // this large gives the same image (x^s is 0 for x < 1, 1 for x = 1).
@@ -151,32 +170,30 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   cam->GetViewUp(&up.x);
   const glm::dmat4 view = view_matrix(pos, focal, up);
   const std::vector<EyeLight> lights = eye_lights(scene.lights, view, model);
-  std::vector<glm::dvec3> position, ambient, diffuse, specular, attenuation, spot_dir;
-  std::vector<double> spot_cos, spot_exp;
+  std::vector<glm::dvec3> position, attenuation, spot_dir;
+  std::vector<double> spot_cos, spot_exp, scale;
   for (const EyeLight& l : lights) {
     position.push_back(l.at_infinity ? l.direction : l.position);
-    ambient.push_back(glm::dvec3(l.ambient));
-    diffuse.push_back(glm::dvec3(l.diffuse));
-    specular.push_back(glm::dvec3(l.specular));
-    attenuation.push_back(l.attenuation);
+    // 1/(a + b·d + c·d²) times the colours is the same with all of them divided by s: with s
+    // the largest coefficient (when above 1) the coefficients fit in float, and the products
+    // keep their ratio to them (attenuation [1e35, 0, 0] with a light of 1e34 gives 0.1).
+    const glm::dvec3& k = l.attenuation;
+    scale.push_back(l.at_infinity ? 1.0 : std::max({1.0, k.x, k.y, k.z}));
+    attenuation.push_back(k / scale.back());
     spot_dir.push_back(l.spot_direction);
     // A light without a spot, in a shader that evaluates every spot anyway: always inside.
     spot_cos.push_back(l.spot ? l.spot_cos_cutoff : -2.0);
-    spot_exp.push_back(l.spot ? l.spot_exponent : 0.0);
+    // Past float's range c^exponent would be pow(c, inf); as with shininess, any exponent this
+    // large gives the same image (0 for c < 1, 1 for c = 1).
+    spot_exp.push_back(l.spot ? std::min(l.spot_exponent, 1e30) : 0.0);
   }
   set3(p, "meshlitLightPosition", position);
-  set3(p, "meshlitLightAmbient", ambient);
-  set3(p, "meshlitLightDiffuse", diffuse);
-  set3(p, "meshlitLightSpecular", specular);
   set3(p, "meshlitLightAttenuation", attenuation);
   set3(p, "meshlitSpotDirection", spot_dir);
   set1(p, "meshlitSpotCosCutoff", spot_cos);
   set1(p, "meshlitSpotExponent", spot_exp);
-  const float ga[3] = {f(scene.global_ambient.r), f(scene.global_ambient.g),
-                       f(scene.global_ambient.b)};
-  p->SetUniform3f("meshlitGlobalAmbient", ga);
-  set_material(p, "Front", front);
-  set_material(p, "Back", back);
+  set_material(p, "Front", front, scene.global_ambient, lights, scale);
+  set_material(p, "Back", back, scene.global_ambient, lights, scale);
   p->SetUniformi("meshlitMirrored", glm::determinant(glm::dmat3(model)) < 0 ? 1 : 0);
   const glm::dmat3 linear(view * model);
   float mv[9];

@@ -215,6 +215,23 @@ const PlaneCase kPlaneCases[] = {
     // overflows): only their direction may reach the GPU, never inf or NaN.
     {"directionsNearDoublesLargest",
      R"("transform": [{"scale": [2, 2, 2]}], "lights": [{"position": [1e308, 5e307, 1.5e308, 0], "frame": "object"}, {"position": [0, 0.1, 1, 1], "frame": "object", "spot": {"direction": [1e307, -1e307, -1.7e308], "cutoff": 30, "exponent": 2}}])"},
+    // Colours and coefficients beyond float's range (docs/scene-format.md): the products are
+    // formed in double, so 0 * 1e39 is 0 and 1e-39 * 1e39 is 1, never NaN.
+    {"diffuseBeyondFloatOverAZeroChannel",
+     R"("lights": [{"position": [0.2, 0.1, 1, 0], "diffuse": [1e39, 1e39, 1e39, 1]}], "material": {"diffuse": [0, 1, 0.5, 1]})"},
+    {"globalAmbientBeyondFloat",
+     R"("lights": [], "global_ambient": [1e39, 1e39, 0, 1], "material": {"ambient": [0, 1e-39, 0.5, 1]})"},
+    {"ambientAndSpecularBeyondFloat",
+     R"("lights": [{"position": [0.3, 0.2, 1, 0], "ambient": [1e39, 0, 1e-39, 1], "specular": [3e38, 3e38, 3e38, 1]}], "global_ambient": [0, 0, 0, 1], "material": {"ambient": [0, 0.5, 1, 1], "specular": [0, 1e-38, 1, 1], "shininess": 30})"},
+    {"attenuationBeyondFloatWithItsLight",
+     R"("lights": [{"position": [0.2, 0.1, 1, 1], "attenuation": [1e40, 0, 0], "diffuse": [1e39, 5e39, 2e38, 1]}])"},
+    // Products beyond float where n.l <= 0 (max(n.l, 0) * inf was NaN), beside a plain light.
+    {"lightBeyondFloatFromBehind",
+     R"("lights": [{"position": [0, 0, -1, 0], "diffuse": [1e39, 1e39, 1e39, 1], "specular": [1e39, 1e39, 1e39, 1]}, {"position": [0.3, 0.2, 1, 0], "diffuse": [0.5, 0.4, 0.3, 1]}], "material": {"specular": [1, 1, 1, 1], "shininess": 10})"},
+    {"quadraticAttenuationBeyondFloat",
+     R"("lights": [{"position": [0.2, 0.1, 1.5, 1], "attenuation": [0, 0, 1e39], "diffuse": [1e39, 5e38, 2e38, 1]}])"},
+    {"spotExponentBeyondFloat",
+     R"("global_ambient": [0.3, 0.3, 0.3, 1], "lights": [{"position": [0, 0, 1, 1], "spot": {"direction": [0, 0, -1], "cutoff": 90, "exponent": 1e39}}])"},
     {"attenuationTiny",
      R"("lights": [{"position": [0.3, 0.2, 1, 1], "attenuation": [1e-300, 0, 0]}])"},
     {"spotCutoffNearlyNinety",
@@ -344,10 +361,10 @@ TEST(ShaderSource, directionalMattePhongHoldsNoSpotAttenuationOrSpecular) {
   EXPECT_TRUE(contains(b.fs, "meshlitShadeFront"));  // Phong: lit in the fragment shader
   EXPECT_FALSE(contains(b.vs, "meshlitShadeFront"));
   for (const char* gone : {"meshlitSpotCosCutoff", "meshlitLightAttenuation",
-                           "meshlitLightSpecular", "meshlitFrontEmissive"})
+                           "meshlitFrontLightSpecular", "meshlitFrontEmissive"})
     EXPECT_FALSE(has(b.uniforms, gone)) << gone;
   EXPECT_TRUE(has(b.uniforms, "meshlitLightPosition"));
-  EXPECT_TRUE(has(b.uniforms, "meshlitFrontDiffuse"));
+  EXPECT_TRUE(has(b.uniforms, "meshlitFrontLightDiffuse"));
 }
 
 TEST(ShaderSource, spotAttenuatedShinyTwoSidedGouraudHoldsThemAll) {
@@ -359,8 +376,8 @@ TEST(ShaderSource, spotAttenuatedShinyTwoSidedGouraudHoldsThemAll) {
     EXPECT_TRUE(contains(b.vs, present)) << present;
   EXPECT_FALSE(contains(b.fs, "meshlitShadeFront"));  // Gouraud: the fragments only pick a colour
   for (const char* active : {"meshlitSpotCosCutoff", "meshlitSpotExponent", "meshlitSpotDirection",
-                             "meshlitLightAttenuation", "meshlitLightSpecular",
-                             "meshlitFrontEmissive", "meshlitBackDiffuse", "meshlitMirrored"})
+                             "meshlitLightAttenuation", "meshlitFrontLightSpecular",
+                             "meshlitFrontEmissive", "meshlitBackLightDiffuse", "meshlitMirrored"})
     EXPECT_TRUE(has(b.uniforms, active)) << active;
 }
 
@@ -602,4 +619,25 @@ TEST(OutOfView, cameraLookingAwayOrClippingTheMeshRendersTheBackground) {
         if (r.image.at(x, y) != glm::ivec3(51, 102, 153)) ++off;
     EXPECT_EQ(off, 0) << "pixels other than the background";
   }
+}
+
+// ---------------------------------------------------------------- values beyond float
+
+// The audit's case, predicted by hand at the centre pixel (the plane's point (0, 0, 0), normal
+// +z, 5 from the eye). A light of diffuse 1e39 (beyond float) from (0.2, 0.1, 1), n.l =
+// 1/sqrt(1.05) = 0.976, over material diffuse [0, 1, 0.5], ambient 0.2 under global ambient 0.2:
+// red = 0.2 * 0.2 + 0.976 * 0 * 1e39 = 0.04 -> 10 (on the GPU it was 0: 0 * inf = NaN);
+// green and blue saturate -> 255. And a global ambient of [1e39, 1e39, 0] over material
+// ambient [0, 1e-39, 0.5] with no light: 0 * 1e39 = 0, 1e-39 * 1e39 = 1, 0.5 * 0 = 0 ->
+// (0, 255, 0) (1e-39 is below float's normal range, so the product must be formed in double).
+TEST(BeyondFloat, colourProductsAtTheCentreByHand) {
+  const Render a = render(plane(), with(R"("lights": [{"position": [0.2, 0.1, 1, 0],
+      "diffuse": [1e39, 1e39, 1e39, 1]}], "material": {"diffuse": [0, 1, 0.5, 1]})"));
+  const glm::ivec3 got_a = a.image.at(80, 60);
+  EXPECT_NEAR(got_a.r, 10, 1);
+  EXPECT_EQ(got_a.g, 255);
+  EXPECT_EQ(got_a.b, 255);
+  const Render b = render(plane(), with(R"("lights": [], "global_ambient": [1e39, 1e39, 0, 1],
+      "material": {"ambient": [0, 1e-39, 0.5, 1]})"));
+  EXPECT_EQ(b.image.at(80, 60), glm::ivec3(0, 255, 0));
 }
