@@ -171,10 +171,8 @@ std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
     u.push_back(name);
   }
   u.push_back("meshlitFrontAlpha");
-  if (plan.two_sided) {
-    u.push_back("meshlitBackAlpha");
-    u.push_back("meshlitMirrored");
-  }
+  if (plan.two_sided) u.push_back("meshlitBackAlpha");
+  if (plan.two_sided || plan.shading == Shading::phong) u.push_back("meshlitMirrored");
   if (plan.shading == Shading::flat) u.push_back("meshlitModelViewLinear");
   return u;
 }
@@ -189,15 +187,20 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
       plan.two_sided ? "(gl_FrontFacing != (meshlitMirrored != 0))" : "true";
 
   if (plan.shading == Shading::phong) {
-    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + alpha + decl});
+    // The fold fallback below needs meshlitMirrored one-sided too.
+    const std::string mirrored = plan.two_sided ? "" : "uniform int meshlitMirrored;\n";
+    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + alpha + mirrored + decl});
     // VTK's own fragment normal code turns back faces' normals round: one-sided lighting must
-    // not, so it is replaced. Where the interpolated normal vanishes (a fold), the face normal.
+    // not, so it is replaced. Where the interpolated normal vanishes (a fold), the face normal:
+    // cross(dFdx, dFdy) faces the eye, and the face's own normal (its winding's, through the
+    // inverse transpose) does so where it runs counter-clockwise on screen, which a mirroring
+    // model matrix swaps.
     std::string normal =
         "  vec3 meshlitP = vertexVCVSOutput.xyz;\n"
         "  vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n"
         "  if (meshlitN == vec3(0.0)) {\n"
         "    meshlitN = meshlitNormalize(cross(dFdx(meshlitP), dFdy(meshlitP)));\n"
-        "    if (!gl_FrontFacing) meshlitN = -meshlitN;\n"
+        "    if (gl_FrontFacing == (meshlitMirrored != 0)) meshlitN = -meshlitN;\n"
         "  }\n"
         "  bool meshlitFront = " +
         front_facing + ";\n";

@@ -5,7 +5,9 @@
 // check writes the render, the prediction and their difference as PNGs into the test's folder.
 
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -356,8 +358,10 @@ TEST(ShaderSource, directionalMattePhongHoldsNoSpotAttenuationOrSpecular) {
   const std::string all = b.vs + b.fs;
   for (const char* absent :
        {"meshlitSpot(", "meshlitAttenuation(", "meshlitSpecular(", "meshlitPointLight(", "Emissive",
-        "meshlitShadeBack", "meshlitMirrored"})
+        "meshlitShadeBack"})
     EXPECT_FALSE(contains(all, absent)) << absent;
+  // One-sided Phong still asks whether M mirrors: its fold fallback's face normal follows it.
+  EXPECT_TRUE(contains(b.fs, "meshlitMirrored"));
   EXPECT_TRUE(contains(b.fs, "meshlitShadeFront"));  // Phong: lit in the fragment shader
   EXPECT_FALSE(contains(b.vs, "meshlitShadeFront"));
   for (const char* gone : {"meshlitSpotCosCutoff", "meshlitLightAttenuation",
@@ -640,4 +644,47 @@ TEST(BeyondFloat, colourProductsAtTheCentreByHand) {
   const Render b = render(plane(), with(R"("lights": [], "global_ambient": [1e39, 1e39, 0, 1],
       "material": {"ambient": [0, 1e-39, 0.5, 1]})"));
   EXPECT_EQ(b.image.at(80, 60), glm::ivec3(0, 255, 0));
+}
+
+// ---------------------------------------------------------------- Phong's fold fallback
+
+// Where the interpolated normal vanishes, Phong lights with the face normal, whose side follows
+// the face's winding: a mirroring transform keeps the outside the front (docs/scene-format.md,
+// two_sided). A quad in z = 0, counter-clockwise from +z, every file normal (0, 0, 0), a light
+// from +z (world), no ambient. By hand at the centre: where the face normal is +z, n.l = 1 and
+// the colour is d_m = 0.8 -> 204; where it is -z, 0; a back face of a two-sided scene is lit
+// with the negated normal and back_material diffuse [0, 1, 0] -> (0, 255, 0).
+TEST(PhongFold, faceNormalFollowsTheWindingThroughAMirror) {
+  const std::string path = ::testing::TempDir() + "meshlit-fold-quad.obj";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 0\nf 1//1 2//1 3//1 4//1\n", f);
+    std::fclose(f);
+  }
+  const LoadedMesh quad = read_mesh_file(path);
+  struct Case {
+    const char* fields;
+    glm::ivec3 want;
+  };
+  const char* mirror = R"("transform": [{"scale": [-1, 1, 1]}])";
+  const char* turn = R"("transform": [{"rotate": [180, 0, 1, 0]}])";
+  const char* both = R"("transform": [{"scale": [-1, 1, 1]}, {"rotate": [180, 0, 1, 0]}])";
+  const std::string two = R"("two_sided": true, "back_material": {"diffuse": [0, 1, 0, 1]}, )";
+  const std::vector<std::pair<std::string, glm::ivec3>> cases = {
+      {R"("transform": [])", {204, 204, 204}},
+      {mirror, {204, 204, 204}},                // the mirrored outside is still +z
+      {turn, {0, 0, 0}},                        // one-sided: the back face's own normal, -z
+      {two + mirror, {204, 204, 204}},          // mirrored, seen from outside: front
+      {two + turn, {0, 255, 0}},                // turned away: back
+      {two + both, {0, 255, 0}},                // mirrored and turned away: back
+  };
+  for (const auto& [fields, want] : cases) {
+    SCOPED_TRACE(fields);
+    const Scene s = with(R"("normals": {"vertex": "file"}, "global_ambient": [0, 0, 0, 1],
+        "lights": [{"position": [0, 0, 1, 0]}], )" + fields);
+    const Render r = render(quad, s);
+    const glm::ivec3 got = r.image.at(80, 60);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1) << "channel " << k;
+  }
 }
