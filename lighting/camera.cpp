@@ -124,9 +124,9 @@ CameraPose resolve_camera(const Camera& camera, const Bounds& b, int width, int 
   }
   pose.position = pose.focal_point + offset / camera.zoom;
   const glm::dvec3 reach = glm::abs(pose.position);
-  if (!(std::max({reach.x, reach.y, reach.z}) <= 1e18))
+  if (!(std::max({reach.x, reach.y, reach.z}) <= kMaxCameraCoordinate))
     throw InputError(file, camera.zoom < 1 ? "camera.zoom" : "camera.position",
-                     "the camera would be beyond 1e18 of the origin (rendering is single "
+                     "the camera would be beyond 1e30 of the origin (rendering is single "
                      "precision)");
   return pose;
 }

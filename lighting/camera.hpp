@@ -48,6 +48,13 @@ struct CameraPose {
 CameraPose resolve_camera(const Camera& camera, const Bounds& world_bounds, int width, int height,
                           const std::string& scene_file);
 
+// How far from the origin the camera's position and focal point may be. Not the mesh's 1e18:
+// framing a mesh within 1e18 puts the camera at r / sin(θ/2), up to about 3e24 for the
+// narrowest view of a 1x16384 image, and further with a zoom below 1. Eye coordinates of 1e30
+// leave float eight orders of magnitude (the shaders' lengths never square them); beyond it a
+// mesh of 1e18 would be far below a pixel anyway.
+constexpr double kMaxCameraCoordinate = 1e30;
+
 // A view-up counts as parallel to the view direction where the sine of the angle between them
 // is at most this. The camera's right axis is their cross product: at a sine s it keeps about
 // 16 + log10(s) of double's digits, so below 1e-9 less than float's 7 (what the GPU draws

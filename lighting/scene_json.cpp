@@ -237,9 +237,11 @@ Camera parse_camera(const Node& n) {
     if (!(r.x > 0 && r.y > r.x)) n.at("clipping_range").fail("[near, far] with 0 < near < far");
     c.clipping_range = std::array<double, 2>{r.x, r.y};
   }
+  // The camera's own limit (camera.hpp), not the mesh's 1e18: framing a mesh within 1e18
+  // can put the camera well beyond it.
   auto within_reach = [&n](const char* key, const std::optional<glm::dvec3>& p) {
-    if (p && std::max({std::abs(p->x), std::abs(p->y), std::abs(p->z)}) > kMaxCoordinate)
-      n.at(key).fail("a point within 1e18 of the origin (rendering is single precision)");
+    if (p && !(std::max({std::abs(p->x), std::abs(p->y), std::abs(p->z)}) <= kMaxCameraCoordinate))
+      n.at(key).fail("a point within 1e30 of the origin (rendering is single precision)");
   };
   within_reach("position", c.position);
   within_reach("focal_point", c.focal_point);

@@ -197,14 +197,32 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
     // model matrix swaps.
     std::string normal =
         "  vec3 meshlitP = vertexVCVSOutput.xyz;\n"
-        "  vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n"
+        // Unit at every vertex (the vertex shader's doing), so its square cannot overflow and
+        // the plain normalization is enough (cheaper per fragment than meshlitNormalize).
+        "  float meshlitNN = dot(normalVCVSOutput, normalVCVSOutput);\n"
+        "  vec3 meshlitN =\n"
+        "      meshlitNN > 0.0 ? normalVCVSOutput * inversesqrt(meshlitNN) : vec3(0.0);\n"
         "  if (meshlitN == vec3(0.0)) {\n"
-        "    meshlitN = meshlitNormalize(cross(dFdx(meshlitP), dFdy(meshlitP)));\n"
+        "    meshlitN = meshlitNormalize(\n"
+        "        cross(meshlitNormalize(dFdx(meshlitP)), meshlitNormalize(dFdy(meshlitP))));\n"
         "    if (gl_FrontFacing == (meshlitMirrored != 0)) meshlitN = -meshlitN;\n"
         "  }\n"
         "  bool meshlitFront = " +
         front_facing + ";\n";
     r.push_back({false, "//VTK::Normal::Impl", normal});
+    // Each vertex's eye normal made unit before it is interpolated, as the contract has it (and
+    // so that the interpolator's n/w stays in float: at a scale of 1e-20, w is 5e-20 and n 1e20).
+    r.push_back({true, "//VTK::Normal::Impl",
+                 "//VTK::Normal::Impl\n"
+                 "  {\n"
+                 "    vec3 meshlitV = normalVCVSOutput;\n"
+                 "    float meshlitM =\n"
+                 "        max(max(abs(meshlitV.x), abs(meshlitV.y)), abs(meshlitV.z));\n"
+                 "    if (meshlitM > 0.0) {\n"
+                 "      meshlitV /= meshlitM;\n"
+                 "      normalVCVSOutput = meshlitV * inversesqrt(dot(meshlitV, meshlitV));\n"
+                 "    }\n"
+                 "  }\n"});
     std::string light =
         "  gl_FragData[0] = meshlitFront ? " + side_colour(plan, "Front", "meshlitP", "meshlitN");
     light += plan.two_sided ? " : " + side_colour(plan, "Back", "meshlitP", "-meshlitN") + ";\n"

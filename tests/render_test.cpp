@@ -688,3 +688,67 @@ TEST(PhongFold, faceNormalFollowsTheWindingThroughAMirror) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1) << "channel " << k;
   }
 }
+
+// ---------------------------------------------------------------- every scale the format allows
+
+// A plane at the ends of the scales the format allows, framed (the camera {} takes the framing
+// camera) or seen from far, against the reference at every checked pixel. The GPU's lengths
+// squared float vectors: 1e-20 squared underflowed (a normal or view vector of 0, ambient only),
+// and eye coordinates past about 1.8e19 overflowed; and the camera itself was refused beyond
+// 1e18, which framing a mesh within 1e18 exceeds (r / sin(15 degrees) = 5.5e18 here).
+const PlaneCase kScaleCases[] = {
+    {"framedAt1e18",
+     R"("transform": [{"scale": [1e18, 1e18, 1e18]}], "camera": {}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    // 4.3e20 away: the narrowest view of a portrait image, 1 degree high.
+    {"framedAt1e18NarrowPortrait",
+     R"("size": [60, 160], "transform": [{"scale": [1e18, 1e18, 1e18]}], "camera": {"view_angle": 1}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    {"seenFrom3e20",
+     R"("transform": [{"scale": [1e18, 1e18, 1e18]}], "camera": {"position": [0, 0, 3e20], "focal_point": [0, 0, 0], "view_angle": 1}, "lights": [{"position": [0.2, 0.3, 1, 0], "frame": "camera"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    {"scale1e15PointLight",
+     R"("transform": [{"scale": [1e15, 1e15, 1e15]}], "camera": {}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object", "attenuation": [1, 0, 0]}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    {"scale1e-20Headlight", R"("transform": [{"scale": [1e-20, 1e-20, 1e-20]}], "camera": {})"},
+    {"scale1e-20PointLight",
+     R"("transform": [{"scale": [1e-20, 1e-20, 1e-20]}], "camera": {}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    // Lit from the camera frame at 1e-20: the view and light vectors of a point light.
+    {"scale1e-20CameraPointLight",
+     R"("transform": [{"scale": [1e-20, 1e-20, 1e-20]}], "camera": {}, "lights": [{"position": [1e-20, 0, 0, 1], "frame": "camera", "attenuation": [1, 0, 0]}], "material": {"specular": [1, 1, 1, 1], "shininess": 10})"},
+};
+
+class ScaleImage : public ::testing::TestWithParam<PlaneCase> {};
+
+TEST_P(ScaleImage, matchesTheReferenceAtEveryPixel) {
+  plane_error(GetParam().name, with(GetParam().json));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, ScaleImage, ::testing::ValuesIn(kScaleCases),
+                         [](const ::testing::TestParamInfo<PlaneCase>& i) {
+                           std::string n = i.param.name;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// The interpolated normal itself at a scale of 1e-20, where the face normal would not do: a quad
+// whose file normals all lean to (0.6, 0, 0.8), lit from +z (world). A uniform scale leaves the
+// normal's direction, so by hand n.l = 0.8 and the colour is 0.2 * 0.2 + 0.8 * 0.8 = 0.68 ->
+// 173 at the centre, at scale 1 and at 1e-20 (where the eye normal is 1e20 long and the
+// interpolator's n/w, w about 5e-20, overflowed float); the face normal would give 214.
+TEST(PhongScale, interpolatedNormalAtATinyScale) {
+  const std::string path = ::testing::TempDir() + "meshlit-leaning-quad.obj";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1 4//1\n", f);
+    std::fclose(f);
+  }
+  const LoadedMesh quad = read_mesh_file(path);
+  for (const char* scale : {"1", "1e-20"}) {
+    SCOPED_TRACE(scale);
+    const std::string s = scale;
+    const Render r = render(
+        quad, with(R"("normals": {"vertex": "file"}, "camera": {}, "lights": [{"position": [0, 0, 1, 0]}],
+            "transform": [{"scale": [)" + s + ", " + s + ", " + s + "]}]"));
+    const glm::ivec3 got = r.image.at(80, 60);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], 173, 1) << "channel " << k;
+  }
+}

@@ -1,7 +1,11 @@
 // l and d for a point light at lightP: the unit vector from P to the light and the distance.
-// Where P is at the light there is no direction: l = n.
+// Where P is at the light there is no direction: l = n. The length is taken as m·|v/m|, m the
+// largest component, so that neither 1e-20 nor 1e20 squares out of float's range.
 vec4 meshlitPointLight(vec3 lightP, vec3 P, vec3 n) {
   vec3 toLight = lightP - P;
-  float d = length(toLight);
-  return d > 0.0 ? vec4(toLight / d, d) : vec4(n, 0.0);
+  float m = max(max(abs(toLight.x), abs(toLight.y)), abs(toLight.z));
+  if (!(m > 0.0)) return vec4(n, 0.0);
+  vec3 w = toLight / m;
+  float r = inversesqrt(dot(w, w));
+  return vec4(w * r, m / r);
 }
