@@ -47,6 +47,10 @@ Bounds transformed_bounds(const Bounds& b, const glm::dmat4& m) {
   return out;
 }
 
+bool view_up_parallel(const glm::dvec3& direction, const glm::dvec3& view_up) {
+  return glm::length(glm::cross(unit(direction), unit(view_up))) <= kViewUpMinSine;
+}
+
 CameraPose close_up(const CameraPose& now, const Bounds& box, double min_radius, int width,
                     int height) {
   CameraPose out = now;
@@ -105,8 +109,7 @@ CameraPose resolve_camera(const Camera& camera, const Bounds& b, int width, int 
   if (d == glm::dvec3(0))
     throw InputError(file, camera.position ? "camera.position" : "camera.focal_point",
                      "the camera position is at the focal point");
-  const glm::dvec3 dn = unit(d);
-  if (glm::length(glm::cross(dn, pose.view_up)) <= 1e-12)
+  if (view_up_parallel(d, pose.view_up))
     throw InputError(file, "camera.view_up", "view_up is parallel to the view direction");
 
   // Azimuth, elevation, zoom, in that order.
@@ -121,9 +124,9 @@ CameraPose resolve_camera(const Camera& camera, const Bounds& b, int width, int 
   }
   pose.position = pose.focal_point + offset / camera.zoom;
   const glm::dvec3 reach = glm::abs(pose.position);
-  if (!(std::max({reach.x, reach.y, reach.z}) <= 1e18))
+  if (!(std::max({reach.x, reach.y, reach.z}) <= kMaxCameraCoordinate))
     throw InputError(file, camera.zoom < 1 ? "camera.zoom" : "camera.position",
-                     "the camera would be beyond 1e18 of the origin (rendering is single "
+                     "the camera would be beyond 1e30 of the origin (rendering is single "
                      "precision)");
   return pose;
 }

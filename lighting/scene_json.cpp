@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <initializer_list>
+#include <memory>
 
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -236,22 +237,22 @@ Camera parse_camera(const Node& n) {
     if (!(r.x > 0 && r.y > r.x)) n.at("clipping_range").fail("[near, far] with 0 < near < far");
     c.clipping_range = std::array<double, 2>{r.x, r.y};
   }
+  // The camera's own limit (camera.hpp), not the mesh's 1e18: framing a mesh within 1e18
+  // can put the camera well beyond it.
   auto within_reach = [&n](const char* key, const std::optional<glm::dvec3>& p) {
-    if (p && std::max({std::abs(p->x), std::abs(p->y), std::abs(p->z)}) > kMaxCoordinate)
-      n.at(key).fail("a point within 1e18 of the origin (rendering is single precision)");
+    if (p && !(std::max({std::abs(p->x), std::abs(p->y), std::abs(p->z)}) <= kMaxCameraCoordinate))
+      n.at(key).fail("a point within 1e30 of the origin (rendering is single precision)");
   };
   within_reach("position", c.position);
   within_reach("focal_point", c.focal_point);
   if (c.position && c.focal_point && *c.position == *c.focal_point)
     n.at("focal_point").fail("a focal point away from the camera position");
-  if (c.position && c.focal_point && c.view_up) {
-    const glm::dvec3 d = *c.focal_point - *c.position, u = *c.view_up;
-    const glm::dvec3 x(d.y * u.z - d.z * u.y, d.z * u.x - d.x * u.z, d.x * u.y - d.y * u.x);
-    const double dl = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z),
-                 ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
-    if (std::sqrt(x.x * x.x + x.y * x.y + x.z * x.z) <= 1e-12 * dl * ul)
-      n.at("view_up").fail("a view-up direction not parallel to the view direction");
-  }
+  // On unit vectors (camera.hpp): the raw ones' cross product and lengths overflowed for a
+  // view-up of 1e300 and underflowed for 1e-300, refusing both.
+  if (c.position && c.focal_point && c.view_up &&
+      view_up_parallel(*c.focal_point - *c.position, *c.view_up))
+    n.at("view_up").fail("a view-up direction not parallel to the view direction (the sine of "
+                         "the angle between them above 1e-9)");
   return c;
 }
 
@@ -294,10 +295,24 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 // nlohmann keeps the last of two equal keys; the contract makes a key given twice an error.
 // Its parser callback sees every key, container and value as they are read: a stack of the
 // open containers (the keys seen in each object, the element count of each array) names the
-// JSON path of a repeated key.
+// JSON path of a repeated key. The stack is shared by the copies (nlohmann keeps a copy of
+// the callback): after the parser gives up on a number beyond a double, it still says where.
 class DuplicateKeys {
  public:
-  explicit DuplicateKeys(const std::string& file) : file_(&file) {}
+  explicit DuplicateKeys(const std::string& file)
+      : file_(&file), stack_(std::make_shared<std::vector<Container>>()), open_(*stack_) {}
+  DuplicateKeys(const DuplicateKeys& o) : file_(o.file_), stack_(o.stack_), open_(*stack_) {}
+  DuplicateKeys& operator=(const DuplicateKeys&) = delete;
+  // The path of the value being read when the parser stopped: the innermost array's element
+  // is one past those counted, since a number is counted only once it has been read.
+  std::string reading_path() const {
+    std::string p;
+    for (std::size_t i = 0; i < open_.size(); ++i)
+      p += open_[i].array
+               ? "[" + std::to_string(open_[i].index + (i + 1 == open_.size() ? 1 : 0)) + "]"
+               : (p.empty() ? "" : ".") + open_[i].key;
+    return p.empty() ? "(top level)" : p;
+  }
   bool operator()(int, Json::parse_event_t event, Json& parsed) {
     using E = Json::parse_event_t;
     switch (event) {
@@ -344,7 +359,8 @@ class DuplicateKeys {
     return p + (p.empty() ? "" : ".") + last;
   }
   const std::string* file_;
-  std::vector<Container> open_;
+  std::shared_ptr<std::vector<Container>> stack_;
+  std::vector<Container>& open_;
 };
 
 }  // namespace
@@ -395,8 +411,9 @@ void check_shape(const std::string& text, const std::string& file) {
 Scene parse_scene(const std::string& text, const std::string& file) {
   check_shape(text, file);
   Json root;
+  const DuplicateKeys keys(file);
   try {
-    root = Json::parse(text, DuplicateKeys(file));
+    root = Json::parse(text, keys);
   } catch (const Json::parse_error& e) {
     std::string why = e.what();
     const std::size_t colon = why.rfind(": ");
@@ -404,7 +421,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     throw InputError(file, line_and_column(text, e.byte ? e.byte - 1 : 0),
                      "not valid JSON: " + why);
   } catch (const Json::out_of_range&) {  // nlohmann's number overflow (e.g. 1e999)
-    throw InputError(file, "", "a number is out of the range of a double");
+    throw InputError(file, keys.reading_path(),
+                     "a number is out of the range of a double (expected a finite number)");
   }
   const Node n(root, "", file);
   n.object({"mesh", "size", "background", "camera", "transform", "shading", "specular", "normals",

@@ -5,7 +5,9 @@
 // check writes the render, the prediction and their difference as PNGs into the test's folder.
 
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -212,6 +214,27 @@ const PlaneCase kPlaneCases[] = {
      R"("lights": [{"position": [0.2, 0.3, 1, 0], "attenuation": [0, 0, 100]}])"},
     {"shininessBeyondFloat",
      R"("lights": [{"position": [0.1, 0.1, 1, 0]}], "material": {"specular": [1, 1, 1, 1], "shininess": 1e300})"},
+    // Directions near double's largest, in the frame of an object scaled by 2 (so that M·d
+    // overflows): only their direction may reach the GPU, never inf or NaN.
+    {"directionsNearDoublesLargest",
+     R"("transform": [{"scale": [2, 2, 2]}], "lights": [{"position": [1e308, 5e307, 1.5e308, 0], "frame": "object"}, {"position": [0, 0.1, 1, 1], "frame": "object", "spot": {"direction": [1e307, -1e307, -1.7e308], "cutoff": 30, "exponent": 2}}])"},
+    // Colours and coefficients beyond float's range (docs/scene-format.md): the products are
+    // formed in double, so 0 * 1e39 is 0 and 1e-39 * 1e39 is 1, never NaN.
+    {"diffuseBeyondFloatOverAZeroChannel",
+     R"("lights": [{"position": [0.2, 0.1, 1, 0], "diffuse": [1e39, 1e39, 1e39, 1]}], "material": {"diffuse": [0, 1, 0.5, 1]})"},
+    {"globalAmbientBeyondFloat",
+     R"("lights": [], "global_ambient": [1e39, 1e39, 0, 1], "material": {"ambient": [0, 1e-39, 0.5, 1]})"},
+    {"ambientAndSpecularBeyondFloat",
+     R"("lights": [{"position": [0.3, 0.2, 1, 0], "ambient": [1e39, 0, 1e-39, 1], "specular": [3e38, 3e38, 3e38, 1]}], "global_ambient": [0, 0, 0, 1], "material": {"ambient": [0, 0.5, 1, 1], "specular": [0, 1e-38, 1, 1], "shininess": 30})"},
+    {"attenuationBeyondFloatWithItsLight",
+     R"("lights": [{"position": [0.2, 0.1, 1, 1], "attenuation": [1e40, 0, 0], "diffuse": [1e39, 5e39, 2e38, 1]}])"},
+    // Products beyond float where n.l <= 0 (max(n.l, 0) * inf was NaN), beside a plain light.
+    {"lightBeyondFloatFromBehind",
+     R"("lights": [{"position": [0, 0, -1, 0], "diffuse": [1e39, 1e39, 1e39, 1], "specular": [1e39, 1e39, 1e39, 1]}, {"position": [0.3, 0.2, 1, 0], "diffuse": [0.5, 0.4, 0.3, 1]}], "material": {"specular": [1, 1, 1, 1], "shininess": 10})"},
+    {"quadraticAttenuationBeyondFloat",
+     R"("lights": [{"position": [0.2, 0.1, 1.5, 1], "attenuation": [0, 0, 1e39], "diffuse": [1e39, 5e38, 2e38, 1]}])"},
+    {"spotExponentBeyondFloat",
+     R"("global_ambient": [0.3, 0.3, 0.3, 1], "lights": [{"position": [0, 0, 1, 1], "spot": {"direction": [0, 0, -1], "cutoff": 90, "exponent": 1e39}}])"},
     {"attenuationTiny",
      R"("lights": [{"position": [0.3, 0.2, 1, 1], "attenuation": [1e-300, 0, 0]}])"},
     {"spotCutoffNearlyNinety",
@@ -336,15 +359,17 @@ TEST(ShaderSource, directionalMattePhongHoldsNoSpotAttenuationOrSpecular) {
   const std::string all = b.vs + b.fs;
   for (const char* absent :
        {"meshlitSpot(", "meshlitAttenuation(", "meshlitSpecular(", "meshlitPointLight(", "Emissive",
-        "meshlitShadeBack", "meshlitMirrored"})
+        "meshlitShadeBack"})
     EXPECT_FALSE(contains(all, absent)) << absent;
+  // One-sided Phong still asks whether M mirrors: its fold fallback's face normal follows it.
+  EXPECT_TRUE(contains(b.fs, "meshlitMirrored"));
   EXPECT_TRUE(contains(b.fs, "meshlitShadeFront"));  // Phong: lit in the fragment shader
   EXPECT_FALSE(contains(b.vs, "meshlitShadeFront"));
   for (const char* gone : {"meshlitSpotCosCutoff", "meshlitLightAttenuation",
-                           "meshlitLightSpecular", "meshlitFrontEmissive"})
+                           "meshlitFrontLightSpecular", "meshlitFrontEmissive"})
     EXPECT_FALSE(has(b.uniforms, gone)) << gone;
   EXPECT_TRUE(has(b.uniforms, "meshlitLightPosition"));
-  EXPECT_TRUE(has(b.uniforms, "meshlitFrontDiffuse"));
+  EXPECT_TRUE(has(b.uniforms, "meshlitFrontLightDiffuse"));
 }
 
 TEST(ShaderSource, spotAttenuatedShinyTwoSidedGouraudHoldsThemAll) {
@@ -356,8 +381,8 @@ TEST(ShaderSource, spotAttenuatedShinyTwoSidedGouraudHoldsThemAll) {
     EXPECT_TRUE(contains(b.vs, present)) << present;
   EXPECT_FALSE(contains(b.fs, "meshlitShadeFront"));  // Gouraud: the fragments only pick a colour
   for (const char* active : {"meshlitSpotCosCutoff", "meshlitSpotExponent", "meshlitSpotDirection",
-                             "meshlitLightAttenuation", "meshlitLightSpecular",
-                             "meshlitFrontEmissive", "meshlitBackDiffuse", "meshlitMirrored"})
+                             "meshlitLightAttenuation", "meshlitFrontLightSpecular",
+                             "meshlitFrontEmissive", "meshlitBackLightDiffuse", "meshlitMirrored"})
     EXPECT_TRUE(has(b.uniforms, active)) << active;
 }
 
@@ -806,4 +831,158 @@ TEST(FarMesh, theKeptResultIsForItsOwnTransformOnly) {
   EXPECT_NO_THROW(view.set_scene(turned, front, front, true));
   EXPECT_THROW(view.set_scene(grown, front, front, true), InputError);
   EXPECT_NO_THROW(view.set_scene(turned, front, front, true));
+}
+
+// ---------------------------------------------------------------- a mesh out of view
+
+// A valid scene renders even where nothing of the mesh is in view: the image is the
+// background, and the program was built (VTK's frustum culler used to skip the actor, so no
+// program was built and meshlit-shot took it for a failed build, exit 4). Background
+// [0.2, 0.4, 0.6] -> 51, 102, 153 in every pixel.
+TEST(OutOfView, cameraLookingAwayOrClippingTheMeshRendersTheBackground) {
+  const char* cameras[] = {
+      R"("camera": {"position": [0, 0, 5], "focal_point": [0, 0, 10], "view_up": [0, 1, 0]})",
+      R"("camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+          "clipping_range": [0.1, 0.2]})",
+      R"("camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+          "clipping_range": [10, 20]})"};
+  for (const char* camera : cameras) {
+    SCOPED_TRACE(camera);
+    const Scene s = with(std::string(R"("background": [0.2, 0.4, 0.6], )") + camera);
+    const Render r = render(plane(), s);
+    EXPECT_GE(r.builds, 1) << "no shader program was built";
+    int off = 0;
+    for (int y = 0; y < r.image.h; ++y)
+      for (int x = 0; x < r.image.w; ++x)
+        if (r.image.at(x, y) != glm::ivec3(51, 102, 153)) ++off;
+    EXPECT_EQ(off, 0) << "pixels other than the background";
+  }
+}
+
+// ---------------------------------------------------------------- values beyond float
+
+// The audit's case, predicted by hand at the centre pixel (the plane's point (0, 0, 0), normal
+// +z, 5 from the eye). A light of diffuse 1e39 (beyond float) from (0.2, 0.1, 1), n.l =
+// 1/sqrt(1.05) = 0.976, over material diffuse [0, 1, 0.5], ambient 0.2 under global ambient 0.2:
+// red = 0.2 * 0.2 + 0.976 * 0 * 1e39 = 0.04 -> 10 (on the GPU it was 0: 0 * inf = NaN);
+// green and blue saturate -> 255. And a global ambient of [1e39, 1e39, 0] over material
+// ambient [0, 1e-39, 0.5] with no light: 0 * 1e39 = 0, 1e-39 * 1e39 = 1, 0.5 * 0 = 0 ->
+// (0, 255, 0) (1e-39 is below float's normal range, so the product must be formed in double).
+TEST(BeyondFloat, colourProductsAtTheCentreByHand) {
+  const Render a = render(plane(), with(R"("lights": [{"position": [0.2, 0.1, 1, 0],
+      "diffuse": [1e39, 1e39, 1e39, 1]}], "material": {"diffuse": [0, 1, 0.5, 1]})"));
+  const glm::ivec3 got_a = a.image.at(80, 60);
+  EXPECT_NEAR(got_a.r, 10, 1);
+  EXPECT_EQ(got_a.g, 255);
+  EXPECT_EQ(got_a.b, 255);
+  const Render b = render(plane(), with(R"("lights": [], "global_ambient": [1e39, 1e39, 0, 1],
+      "material": {"ambient": [0, 1e-39, 0.5, 1]})"));
+  EXPECT_EQ(b.image.at(80, 60), glm::ivec3(0, 255, 0));
+}
+
+// ---------------------------------------------------------------- Phong's fold fallback
+
+// Where the interpolated normal vanishes, Phong lights with the face normal, whose side follows
+// the face's winding: a mirroring transform keeps the outside the front (docs/scene-format.md,
+// two_sided). A quad in z = 0, counter-clockwise from +z, every file normal (0, 0, 0), a light
+// from +z (world), no ambient. By hand at the centre: where the face normal is +z, n.l = 1 and
+// the colour is d_m = 0.8 -> 204; where it is -z, 0; a back face of a two-sided scene is lit
+// with the negated normal and back_material diffuse [0, 1, 0] -> (0, 255, 0).
+TEST(PhongFold, faceNormalFollowsTheWindingThroughAMirror) {
+  const std::string path = ::testing::TempDir() + "meshlit-fold-quad.obj";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 0\nf 1//1 2//1 3//1 4//1\n", f);
+    std::fclose(f);
+  }
+  const LoadedMesh quad = read_mesh_file(path);
+  struct Case {
+    const char* fields;
+    glm::ivec3 want;
+  };
+  const char* mirror = R"("transform": [{"scale": [-1, 1, 1]}])";
+  const char* turn = R"("transform": [{"rotate": [180, 0, 1, 0]}])";
+  const char* both = R"("transform": [{"scale": [-1, 1, 1]}, {"rotate": [180, 0, 1, 0]}])";
+  const std::string two = R"("two_sided": true, "back_material": {"diffuse": [0, 1, 0, 1]}, )";
+  const std::vector<std::pair<std::string, glm::ivec3>> cases = {
+      {R"("transform": [])", {204, 204, 204}},
+      {mirror, {204, 204, 204}},                // the mirrored outside is still +z
+      {turn, {0, 0, 0}},                        // one-sided: the back face's own normal, -z
+      {two + mirror, {204, 204, 204}},          // mirrored, seen from outside: front
+      {two + turn, {0, 255, 0}},                // turned away: back
+      {two + both, {0, 255, 0}},                // mirrored and turned away: back
+  };
+  for (const auto& [fields, want] : cases) {
+    SCOPED_TRACE(fields);
+    const Scene s = with(R"("normals": {"vertex": "file"}, "global_ambient": [0, 0, 0, 1],
+        "lights": [{"position": [0, 0, 1, 0]}], )" + fields);
+    const Render r = render(quad, s);
+    const glm::ivec3 got = r.image.at(80, 60);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1) << "channel " << k;
+  }
+}
+
+// ---------------------------------------------------------------- every scale the format allows
+
+// A plane at the ends of the scales the format allows, framed (the camera {} takes the framing
+// camera) or seen from far, against the reference at every checked pixel. The GPU's lengths
+// squared float vectors: 1e-20 squared underflowed (a normal or view vector of 0, ambient only),
+// and eye coordinates past about 1.8e19 overflowed; and the camera itself was refused beyond
+// 1e18, which framing a mesh within 1e18 exceeds (r / sin(15 degrees) = 5.5e18 here).
+const PlaneCase kScaleCases[] = {
+    {"framedAt1e18",
+     R"("transform": [{"scale": [1e18, 1e18, 1e18]}], "camera": {}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    // 4.3e20 away: the narrowest view of a portrait image, 1 degree high.
+    {"framedAt1e18NarrowPortrait",
+     R"("size": [60, 160], "transform": [{"scale": [1e18, 1e18, 1e18]}], "camera": {"view_angle": 1}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    {"seenFrom3e20",
+     R"("transform": [{"scale": [1e18, 1e18, 1e18]}], "camera": {"position": [0, 0, 3e20], "focal_point": [0, 0, 0], "view_angle": 1}, "lights": [{"position": [0.2, 0.3, 1, 0], "frame": "camera"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    {"scale1e15PointLight",
+     R"("transform": [{"scale": [1e15, 1e15, 1e15]}], "camera": {}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object", "attenuation": [1, 0, 0]}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    {"scale1e-20Headlight", R"("transform": [{"scale": [1e-20, 1e-20, 1e-20]}], "camera": {})"},
+    {"scale1e-20PointLight",
+     R"("transform": [{"scale": [1e-20, 1e-20, 1e-20]}], "camera": {}, "lights": [{"position": [0.3, 0.2, 1, 1], "frame": "object"}], "material": {"specular": [1, 1, 1, 1], "shininess": 20})"},
+    // Lit from the camera frame at 1e-20: the view and light vectors of a point light.
+    {"scale1e-20CameraPointLight",
+     R"("transform": [{"scale": [1e-20, 1e-20, 1e-20]}], "camera": {}, "lights": [{"position": [1e-20, 0, 0, 1], "frame": "camera", "attenuation": [1, 0, 0]}], "material": {"specular": [1, 1, 1, 1], "shininess": 10})"},
+};
+
+class ScaleImage : public ::testing::TestWithParam<PlaneCase> {};
+
+TEST_P(ScaleImage, matchesTheReferenceAtEveryPixel) {
+  plane_error(GetParam().name, with(GetParam().json));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, ScaleImage, ::testing::ValuesIn(kScaleCases),
+                         [](const ::testing::TestParamInfo<PlaneCase>& i) {
+                           std::string n = i.param.name;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// The interpolated normal itself at a scale of 1e-20, where the face normal would not do: a quad
+// whose file normals all lean to (0.6, 0, 0.8), lit from +z (world). A uniform scale leaves the
+// normal's direction, so by hand n.l = 0.8 and the colour is 0.2 * 0.2 + 0.8 * 0.8 = 0.68 ->
+// 173 at the centre, at scale 1 and at 1e-20 (where the eye normal is 1e20 long and the
+// interpolator's n/w, w about 5e-20, overflowed float); the face normal would give 214.
+TEST(PhongScale, interpolatedNormalAtATinyScale) {
+  const std::string path = ::testing::TempDir() + "meshlit-leaning-quad.obj";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1 4//1\n", f);
+    std::fclose(f);
+  }
+  const LoadedMesh quad = read_mesh_file(path);
+  for (const char* scale : {"1", "1e-20"}) {
+    SCOPED_TRACE(scale);
+    const std::string s = scale;
+    const Render r = render(
+        quad, with(R"("normals": {"vertex": "file"}, "camera": {}, "lights": [{"position": [0, 0, 1, 0]}],
+            "transform": [{"scale": [)" + s + ", " + s + ", " + s + "]}]"));
+    const glm::ivec3 got = r.image.at(80, 60);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], 173, 1) << "channel " << k;
+  }
 }
