@@ -27,6 +27,7 @@ add_library(meshlit_lighting
   study_robustness.cpp
   vtk_image.cpp
   vtk_scene.cpp
+  face_values_mapper.cpp
   overlays.cpp
 )
 add_library(meshlit::lighting ALIAS meshlit_lighting)

@@ -28,6 +28,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "lighting/face_values_mapper.hpp"
 #include "lighting/model.hpp"
 #include "lighting/vtk_scene.hpp"
 #include "meshio/info.hpp"
@@ -396,6 +397,20 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
       n->GetTuple(i, &nn.x);
       const glm::dvec3 pw = glm::dvec3(model * glm::dvec4(p, 1));
       segs.push_back({pw, pw + len * safe_normalize(nm * nn)});
+    }
+    // Flat shading's vertices carry no normal: each corner of a face is lit with the face's,
+    // which its first triangle's entry holds (a polygon's triangles follow each other).
+    vtkDataArray* face = n ? nullptr : lit->GetCellData()->GetArray(kFaceValuesArray);
+    vtkIdType triangle = 0;
+    for (std::size_t fi = 0; face && fi < t.face_count(); ++fi) {
+      const std::uint32_t b = t.face_start[fi], e = t.face_start[fi + 1];
+      glm::dvec3 nn;
+      for (int k = 0; k < 3; ++k) nn[k] = face->GetComponent(triangle, k);
+      triangle += vtkIdType(e - b - 2);
+      for (std::uint32_t k = b; k < e; ++k) {
+        const glm::dvec3 pw = world(t.points[t.corner_vertex[k]]);
+        segs.push_back({pw, pw + len * safe_normalize(nm * nn)});
+      }
     }
     lines(m.vnormals.data, segs);
   });

@@ -153,6 +153,31 @@ std::string side_colour(const ShaderPlan& plan, const std::string& name, const s
          "Alpha)";
 }
 
+// Whether a side's shade function reads the lit point P: the view vector (a highlight) and
+// point lights do; directional lights without highlights do not.
+bool uses_position(const SidePlan& side) {
+  if (side.any_specular()) return true;
+  for (const LightPlan& l : side.lights)
+    if (l.point && (l.ambient || l.diffuse || l.specular)) return true;
+  return false;
+}
+
+// Whether it reads the normal n: the n.l of diffuse and highlights, and a point light's
+// fallback direction; emissive, global and directional ambient terms do not.
+bool uses_normal(const SidePlan& side) {
+  for (const LightPlan& l : side.lights)
+    if (l.diffuse || l.specular || (l.point && l.ambient)) return true;
+  return false;
+}
+
+bool plan_uses_position(const ShaderPlan& plan) {
+  return uses_position(plan.front) || (plan.two_sided && uses_position(plan.back));
+}
+
+bool plan_uses_normal(const ShaderPlan& plan) {
+  return uses_normal(plan.front) || (plan.two_sided && uses_normal(plan.back));
+}
+
 }  // namespace
 
 ShaderPlan plan_shader(const Scene& scene, const Material& front, const Material& back,
@@ -186,7 +211,11 @@ std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
     u.push_back("meshlitBackAlpha");
     u.push_back("meshlitMirrored");
   }
-  if (plan.shading == Shading::flat) u.push_back("meshlitModelViewLinear");
+  if (plan.shading == Shading::flat) {
+    if (plan_uses_normal(plan) || plan_uses_position(plan)) u.push_back("meshlitFaceValues");
+    if (plan_uses_normal(plan)) u.push_back("meshlitNormalMatrix");
+    if (plan_uses_position(plan)) u.push_back("meshlitModelViewLinear");
+  }
   return u;
 }
 
@@ -199,54 +228,72 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
   const std::string front_facing =
       plan.two_sided ? "(gl_FrontFacing != (meshlitMirrored != 0))" : "true";
 
-  if (plan.shading == Shading::phong) {
-    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + alpha + decl});
-    // VTK's own fragment normal code turns back faces' normals round: one-sided lighting must
-    // not, so it is replaced. Where the interpolated normal vanishes (a fold), the face normal.
-    std::string normal =
-        "  vec3 meshlitP = vertexVCVSOutput.xyz;\n"
-        "  vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n"
-        "  if (meshlitN == vec3(0.0)) {\n"
-        "    meshlitN = meshlitNormalize(cross(dFdx(meshlitP), dFdy(meshlitP)));\n"
-        "    if (!gl_FrontFacing) meshlitN = -meshlitN;\n"
-        "  }\n"
-        "  bool meshlitFront = " +
-        front_facing + ";\n";
+  if (plan.shading == Shading::phong || plan.shading == Shading::flat) {
+    const bool flat = plan.shading == Shading::flat;
+    // Flat: the vertices are shared between faces, so the face's values come by the triangle's
+    // index (gl_PrimitiveID) from a texture buffer, and the point lit is the face's centroid:
+    // its first vertex (the provoking one, passed unchanged by a flat varying) plus the
+    // offset. Every fragment of a face computes the same colour from the same inputs.
+    const bool position = !flat || plan_uses_position(plan);
+    const bool normal_used = !flat || plan_uses_normal(plan);
+    std::string fs_decl = "//VTK::Normal::Dec\n";
+    if (flat) {
+      if (normal_used || position) fs_decl += glsl::face_values;
+      if (normal_used) fs_decl += "uniform mat3 meshlitNormalMatrix;\n";
+      if (position)
+        fs_decl += "flat in vec3 meshlitFanOriginVC;\nuniform mat3 meshlitModelViewLinear;\n";
+    }
+    r.push_back({false, "//VTK::Normal::Dec", fs_decl + alpha + decl});
+    std::string normal;
+    if (flat) {
+      if (normal_used)
+        normal = "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * meshlitFaceNormal());\n";
+      if (position)
+        normal +=
+            "  vec3 meshlitP = meshlitFanOriginVC + meshlitModelViewLinear * "
+            "meshlitFaceCentroidOffset();\n";
+    } else {
+      // VTK's own fragment normal code turns back faces' normals round: one-sided lighting
+      // must not, so it is replaced. Where the interpolated normal vanishes (a fold), the face
+      // normal.
+      normal =
+          "  vec3 meshlitP = vertexVCVSOutput.xyz;\n"
+          "  vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n"
+          "  if (meshlitN == vec3(0.0)) {\n"
+          "    meshlitN = meshlitNormalize(cross(dFdx(meshlitP), dFdy(meshlitP)));\n"
+          "    if (!gl_FrontFacing) meshlitN = -meshlitN;\n"
+          "  }\n";
+    }
+    normal += "  bool meshlitFront = " + front_facing + ";\n";
     r.push_back({false, "//VTK::Normal::Impl", normal});
-    std::string light =
-        "  gl_FragData[0] = meshlitFront ? " + side_colour(plan, "Front", "meshlitP", "meshlitN");
-    light += plan.two_sided ? " : " + side_colour(plan, "Back", "meshlitP", "-meshlitN") + ";\n"
+    // What the plan's terms do not read is not fetched: a constant stands in.
+    const std::string p = position ? "meshlitP" : "vec3(0.0)";
+    const std::string n = normal_used ? "meshlitN" : "vec3(0.0)";
+    std::string light = "  gl_FragData[0] = meshlitFront ? " + side_colour(plan, "Front", p, n);
+    light += plan.two_sided ? " : " + side_colour(plan, "Back", p, "-" + n) + ";\n"
                             : " : vec4(0.0);\n";
     r.push_back({false, "//VTK::Light::Impl", light});
+    if (flat && position) {
+      r.push_back({true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\nflat out vec3 meshlitFanOriginVC;\n"});
+      r.push_back({true, "//VTK::PositionVC::Impl",
+                   "//VTK::PositionVC::Impl\n  meshlitFanOriginVC = vertexVCVSOutput.xyz;\n"});
+    }
     return r;
   }
-  // Gouraud (and flat, once per face): light in the vertex shader, after VTK has computed the
-  // vertex position and normal in eye coordinates, and hand the colours to the fragments.
+  // Gouraud: light in the vertex shader, after VTK has computed the vertex position and normal
+  // in eye coordinates, and hand the colours to the fragments.
   std::string out = "out vec4 meshlitColourFront;\n";
   std::string in = "in vec4 meshlitColourFront;\n";
   if (plan.two_sided) {
     out += "out vec4 meshlitColourBack;\n";
     in += "in vec4 meshlitColourBack;\n";
   }
-  // Flat: every corner of a face carries the face normal and the offset to the face's centroid
-  // (the mean of its vertices), so each corner lights the same point with the same normal.
-  // The offset is a difference, taken to eye coordinates by the model-view's linear part; the
-  // corner itself goes through VTK's matrices (which include its shift and scale).
-  const bool flat = plan.shading == Shading::flat;
-  const std::string flat_decl =
-      flat ? "in vec3 meshlitCentroidOffset;\nuniform mat3 meshlitModelViewLinear;\n" : "";
-  const std::string p = flat ? "meshlitP" : "vertexVCVSOutput.xyz";
-  r.push_back(
-      {true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + out + flat_decl + alpha + decl});
+  r.push_back({true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + out + alpha + decl});
   std::string vs =
       "//VTK::PositionVC::Impl\n  {\n    vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n";
-  if (flat)
-    vs +=
-        "    vec3 meshlitP = vertexVCVSOutput.xyz + meshlitModelViewLinear * "
-        "meshlitCentroidOffset;\n";
-  vs += "    meshlitColourFront = " + side_colour(plan, "Front", p, "meshlitN") + ";\n";
+  vs += "    meshlitColourFront = " + side_colour(plan, "Front", "vertexVCVSOutput.xyz", "meshlitN") + ";\n";
   if (plan.two_sided)
-    vs += "    meshlitColourBack = " + side_colour(plan, "Back", p, "-meshlitN") + ";\n";
+    vs += "    meshlitColourBack = " + side_colour(plan, "Back", "vertexVCVSOutput.xyz", "-meshlitN") + ";\n";
   vs += "  }\n";
   r.push_back({true, "//VTK::PositionVC::Impl", vs});
   r.push_back(

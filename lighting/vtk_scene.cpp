@@ -4,12 +4,14 @@
 #include <cassert>
 #include <chrono>
 #include <set>
+#include <stdexcept>
 #include <cmath>
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCell.h>
+#include <vtkCellData.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkDoubleArray.h>
@@ -34,6 +36,7 @@
 #include <glm/matrix.hpp>
 
 #include "lighting/camera.hpp"
+#include "lighting/face_values_mapper.hpp"
 #include "lighting/model.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/normals.hpp"
@@ -63,7 +66,7 @@ struct CameraInputs {
 struct SceneView::Impl {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkActor> actor;
-  vtkNew<vtkOpenGLPolyDataMapper> mapper;
+  vtkNew<FaceValuesMapper> mapper;
   vtkNew<vtkCallbackCommand> on_update;
   vtkNew<vtkPolyData> polydata;
   Scene scene;
@@ -182,6 +185,11 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(linear[c][r]);  // column-major, as GL takes it
   p->SetUniformMatrix3x3("meshlitModelViewLinear", mv);
+  // Flat shading's face normals come from a texture buffer, not through VTK's normal matrix.
+  const glm::dmat3 nm = normal_matrix(view * model);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(nm[c][r]);
+  p->SetUniformMatrix3x3("meshlitNormalMatrix", mv);
 }
 
 void SceneView::Impl::cpu_colours() {
@@ -195,6 +203,8 @@ void SceneView::Impl::cpu_colours() {
   const std::vector<EyeLight> lights = eye_lights(scene.lights, view, model);
   vtkPoints* points = polydata->GetPoints();
   vtkDataArray* normals = polydata->GetPointData()->GetNormals();
+  // Flat shading's vertices carry no normal; its callers ask for Gouraud (shot_item.cpp).
+  if (!normals) throw std::logic_error("CPU lighting is per vertex: Gouraud shading only");
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetName("meshlitColours");
   colours->SetNumberOfComponents(4);
@@ -266,11 +276,13 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
         lm.path, "",
         "the scene asks for the file's vertex normals (normals.vertex \"file\") and it has none");
 
-  // Render vertices: one per normal slot, or one per face corner where every corner has a
-  // normal of its own (flat shading, and the file's own normals).
-  const bool per_corner = scene.shading == Shading::flat || from_file;
+  // Render vertices: one per normal slot; one per face corner where every corner has a normal
+  // of its own (the file's own normals); flat shading needs none, its per-face values go to a
+  // texture buffer, one entry per drawn triangle, and its vertices stay shared.
+  const bool flat = scene.shading == Shading::flat;
+  const bool per_corner = from_file && !flat;
   Normals<double> n;
-  if (scene.shading == Shading::flat)
+  if (flat)
     compute_face_normals<double>(table, o.face, n.face);
   else if (!from_file)
     compute_normals(table, o, n);
@@ -288,38 +300,47 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   normals->SetNumberOfComponents(3);
   normals->SetName("Normals");
   const std::size_t nc = table.corner_vertex.size();
-  std::vector<vtkIdType> render_vertex(nc);
-  vtkNew<vtkFloatArray> offsets;  // flat: corner to centroid
-  offsets->SetNumberOfComponents(3);
-  offsets->SetName("meshlitCentroidOffset");
-  if (per_corner) {
+  std::vector<vtkIdType> render_vertex;
+  vtkNew<vtkFloatArray> face_values;  // flat: see lighting/glsl/face_values.glsl
+  face_values->SetNumberOfComponents(8);
+  face_values->SetName(kFaceValuesArray);
+  if (flat) {
+    const std::size_t nv = table.points.size();
+    xyz->SetNumberOfTuples(vtkIdType(nv));
+    double* pp = xyz->GetPointer(0);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) pp[3 * v + k] = table.points[v][k];
+    std::size_t triangles = 0;
+    for (std::size_t face = 0; face < table.face_count(); ++face)
+      triangles += table.face_start[face + 1] - table.face_start[face] - 2;
+    face_values->SetNumberOfTuples(vtkIdType(triangles));
+    float* fv = face_values->GetPointer(0);
+    for (std::size_t face = 0; face < table.face_count(); ++face) {
+      const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
+      const Vec3d& first = table.points[table.corner_vertex[b]];
+      Vec3d sum(0);  // relative to the first vertex: exact for a face far from the origin
+      for (std::uint32_t c = b; c < e; ++c) sum += table.points[table.corner_vertex[c]] - first;
+      const Vec3d centroid = first + sum / double(e - b);
+      const Vec3d d = centroid - first;
+      const float value[8] = {float(n.face[face][0]), float(n.face[face][1]),
+                              float(n.face[face][2]), 0.f, float(d[0]), float(d[1]), float(d[2]),
+                              0.f};
+      for (std::uint32_t c = b + 1; c + 1 < e; ++c, fv += 8) std::copy(value, value + 8, fv);
+    }
+  } else if (per_corner) {
     xyz->SetNumberOfTuples(vtkIdType(nc));
     normals->SetNumberOfTuples(vtkIdType(nc));
-    offsets->SetNumberOfTuples(vtkIdType(nc));
     double* pp = xyz->GetPointer(0);
     float* np = normals->GetPointer(0);
-    float* op = offsets->GetPointer(0);
-    for (std::size_t face = 0; face < table.face_count(); ++face) {
-      Vec3d centroid(0);
-      const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
-      for (std::uint32_t c = b; c < e; ++c)
-        centroid += table.points[table.corner_vertex[c]] - table.points[table.corner_vertex[b]];
-      centroid = table.points[table.corner_vertex[b]] + centroid / double(e - b);
-      for (std::uint32_t c = b; c < e; ++c) {
-        const Vec3d& p = table.points[table.corner_vertex[c]];
-        const Vec3d d = centroid - p;
-        const Vec3d nn = from_file ? lm.file_corner_normals[c] : n.face[face];
-        for (int k = 0; k < 3; ++k) {
-          pp[3 * c + k] = p[k];
-          op[3 * c + k] = float(d[k]);
-          np[3 * c + k] = float(nn[k]);
-        }
-        render_vertex[c] = vtkIdType(c);
+    render_vertex.resize(nc);
+    for (std::size_t c = 0; c < nc; ++c) {
+      const Vec3d& p = table.points[table.corner_vertex[c]];
+      for (int k = 0; k < 3; ++k) {
+        pp[3 * c + k] = p[k];
+        np[3 * c + k] = float(lm.file_corner_normals[c][k]);
       }
+      render_vertex[c] = vtkIdType(c);
     }
-    impl_->polydata->GetPointData()->AddArray(offsets);
-    impl_->mapper->MapDataArrayToVertexAttribute("meshlitCentroidOffset", "meshlitCentroidOffset",
-                                                 vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   } else {
     const std::size_t slots = n.vertex.size();
     xyz->SetNumberOfTuples(vtkIdType(slots));
@@ -333,6 +354,7 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
         np[3 * s + k] = float(n.vertex[s][k]);
       }
     }
+    render_vertex.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) render_vertex[c] = vtkIdType(n.slot_of_corner(table, c));
   }
   vtkNew<vtkPoints> points;
@@ -362,9 +384,13 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
     for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++t) {
       off[t] = std::int32_t(3 * t);
-      con[3 * t] = std::int32_t(render_vertex[b]);
-      con[3 * t + 1] = std::int32_t(render_vertex[c]);
-      con[3 * t + 2] = std::int32_t(render_vertex[c + 1]);
+      // Flat draws the file's vertices themselves.
+      auto vertex = [&](std::uint32_t k) {
+        return std::int32_t(flat ? vtkIdType(table.corner_vertex[k]) : render_vertex[k]);
+      };
+      con[3 * t] = vertex(b);
+      con[3 * t + 1] = vertex(c);
+      con[3 * t + 2] = vertex(c + 1);
     }
   }
   off[triangles] = std::int32_t(3 * triangles);
@@ -373,7 +399,13 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   impl_->mesh_path = lm.path;
   ++impl_->mesh_generation;
   impl_->polydata->SetPoints(points);
-  impl_->polydata->GetPointData()->SetNormals(normals);
+  // Only the arrays this mode draws with: the last mesh's are dropped.
+  impl_->polydata->GetPointData()->Initialize();
+  impl_->polydata->GetCellData()->Initialize();
+  if (flat)
+    impl_->polydata->GetCellData()->AddArray(face_values);
+  else
+    impl_->polydata->GetPointData()->SetNormals(normals);
   impl_->polydata->SetPolys(tris);
   impl_->polydata->Modified();
 }
@@ -527,17 +559,21 @@ std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWin
   const glm::dmat4 v = view_matrix(pos, focal, up), mv = v * view.model();
   p.eye = glm::dvec3(v * glm::dvec4(p.world, 1));
   // The normal the mode lights with: the picked triangle's point normals at the pick's
-  // parametric coordinates (flat corners all carry the face normal).
+  // parametric coordinates, or in flat shading its face's normal.
   vtkPolyData* pd = view.const_actor_input();
   vtkCell* cell = pd->GetCell(picker->GetCellId());
   double pc[3];
   picker->GetPCoords(pc);
   const double w[3] = {1 - pc[0] - pc[1], pc[0], pc[1]};
   glm::dvec3 n(0);
-  for (int k = 0; k < 3 && k < cell->GetNumberOfPoints(); ++k) {
-    glm::dvec3 nk;
-    pd->GetPointData()->GetNormals()->GetTuple(cell->GetPointId(k), &nk.x);
-    n += w[k] * nk;
+  if (vtkDataArray* point_normals = pd->GetPointData()->GetNormals()) {
+    for (int k = 0; k < 3 && k < cell->GetNumberOfPoints(); ++k) {
+      glm::dvec3 nk;
+      point_normals->GetTuple(cell->GetPointId(k), &nk.x);
+      n += w[k] * nk;
+    }
+  } else if (vtkDataArray* face = pd->GetCellData()->GetArray(kFaceValuesArray)) {
+    for (int k = 0; k < 3; ++k) n[k] = face->GetComponent(picker->GetCellId(), k);  // flat
   }
   const glm::dmat3 nm = normal_matrix(mv);
   p.normal_eye = safe_normalize(nm * n);

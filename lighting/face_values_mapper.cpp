@@ -1,0 +1,85 @@
+#include "lighting/face_values_mapper.hpp"
+
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLBufferObject.h>
+#include <vtkOpenGLHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureObject.h>
+#include <vtk_glew.h>
+
+namespace meshlit {
+
+vtkStandardNewMacro(FaceValuesMapper);
+
+FaceValuesMapper::FaceValuesMapper()
+    : texture_(vtkTextureObject::New()), buffer_(vtkOpenGLBufferObject::New()) {
+  buffer_->SetType(vtkOpenGLBufferObject::TextureBuffer);
+}
+
+FaceValuesMapper::~FaceValuesMapper() {
+  texture_->Delete();
+  buffer_->Delete();
+}
+
+void FaceValuesMapper::ReleaseGraphicsResources(vtkWindow* window) {
+  texture_->ReleaseGraphicsResources(window);
+  buffer_->ReleaseGraphicsResources();
+  have_values_ = false;
+  vtkOpenGLPolyDataMapper::ReleaseGraphicsResources(window);
+}
+
+void FaceValuesMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act) {
+  vtkOpenGLPolyDataMapper::BuildBufferObjects(ren, act);
+  vtkPolyData* poly = GetInput();
+  vtkFloatArray* values =
+      poly ? vtkFloatArray::SafeDownCast(poly->GetCellData()->GetArray(kFaceValuesArray)) : nullptr;
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  have_values_ = values && values->GetNumberOfValues() >= 4;
+  if (!have_values_) {
+    // A mode without per-face values keeps no copy of the last mesh's on the GPU.
+    texture_->ReleaseGraphicsResources(window);
+    buffer_->ReleaseGraphicsResources();
+    return;
+  }
+  texture_->SetContext(window);
+  buffer_->Upload(values->GetPointer(0), std::size_t(values->GetNumberOfValues()),
+                  vtkOpenGLBufferObject::TextureBuffer);
+  texture_->CreateTextureBuffer(unsigned(values->GetNumberOfValues() / 4), 4, VTK_FLOAT, buffer_);
+}
+
+void FaceValuesMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act) {
+  vtkOpenGLPolyDataMapper::RenderPieceStart(ren, act);  // builds the buffers when stale
+  if (!have_values_) return;
+  texture_->Activate();
+  // A fan's triangles all start at the polygon's first vertex: with that vertex provoking,
+  // every triangle of a polygon hands its fragments the same flat value, bit for bit.
+  int provoking = GL_LAST_VERTEX_CONVENTION;
+  static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())
+      ->GetState()
+      ->vtkglGetIntegerv(GL_PROVOKING_VERTEX, &provoking);
+  saved_provoking_vertex_ = provoking;
+  glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
+}
+
+void FaceValuesMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act) {
+  if (have_values_) {
+    glProvokingVertex(GLenum(saved_provoking_vertex_));
+    texture_->Deactivate();
+  }
+  vtkOpenGLPolyDataMapper::RenderPieceFinish(ren, act);
+}
+
+void FaceValuesMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                 vtkActor* act) {
+  vtkOpenGLPolyDataMapper::SetMapperShaderParameters(cellBO, ren, act);
+  if (have_values_ && cellBO.Program->IsUniformUsed("meshlitFaceValues"))
+    cellBO.Program->SetUniformi("meshlitFaceValues", texture_->GetTextureUnit());
+}
+
+}  // namespace meshlit

@@ -1,0 +1,42 @@
+#pragma once
+// Private to meshlit::lighting (it has VTK in it): the polydata mapper that hands flat shading
+// its per-face values. VTK 9.1's own mapper does the same for cell normals and scalars (a
+// texture buffer read by gl_PrimitiveID); this one does it for any float array, so that a
+// flat-shaded mesh keeps its shared vertices instead of one vertex per face corner.
+
+#include <vtkOpenGLPolyDataMapper.h>
+
+class vtkOpenGLBufferObject;
+class vtkTextureObject;
+
+namespace meshlit {
+
+// The input's cell data array (floats, 8 per drawn triangle, two RGBA texels) that becomes
+// the texture buffer `meshlitFaceValues` (lighting/glsl/face_values.glsl says what it holds).
+inline constexpr const char* kFaceValuesArray = "meshlitFaceValues";
+
+class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
+ public:
+  static FaceValuesMapper* New();
+  vtkTypeMacro(FaceValuesMapper, vtkOpenGLPolyDataMapper);
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+ protected:
+  FaceValuesMapper();
+  ~FaceValuesMapper() override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                 vtkActor* act) override;
+
+ private:
+  FaceValuesMapper(const FaceValuesMapper&) = delete;
+  void operator=(const FaceValuesMapper&) = delete;
+  vtkTextureObject* texture_ = nullptr;
+  vtkOpenGLBufferObject* buffer_ = nullptr;
+  bool have_values_ = false;
+  int saved_provoking_vertex_ = 0;
+};
+
+}  // namespace meshlit
