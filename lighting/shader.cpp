@@ -241,7 +241,8 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
       if (normal_used || position) fs_decl += glsl::face_values;
       if (normal_used) fs_decl += "uniform mat3 meshlitNormalMatrix;\n";
       if (position)
-        fs_decl += "flat in vec3 meshlitFanOriginVC;\nuniform mat3 meshlitModelViewLinear;\n";
+        fs_decl += std::string(glsl::face_centroid) +
+                   "flat in vec3 meshlitFanOriginVC;\nuniform mat3 meshlitModelViewLinear;\n";
     }
     r.push_back({false, "//VTK::Normal::Dec", fs_decl + alpha + decl});
     std::string normal;

@@ -68,7 +68,7 @@ set_tests_properties(info_noArguments info_unknownFlag info_help info_missingFil
 
 # Image checks through OSMesa (label "osmesa"): the test binary carries the OSMesa glue, as
 # meshlit-shot does, and needs no X server.
-add_executable(render_tests render_test.cpp fixed_function_test.cpp camera_test.cpp ${PROJECT_SOURCE_DIR}/app/offscreen_osmesa.cpp)
+add_executable(render_tests render_test.cpp flat_test.cpp fixed_function_test.cpp camera_test.cpp ${PROJECT_SOURCE_DIR}/app/offscreen_osmesa.cpp)
 set_target_properties(render_tests PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(render_tests PRIVATE OSMesa meshlit::lighting meshlit::meshio GTest::gtest_main nlohmann_json::nlohmann_json
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::CommonDataModel meshlit_warnings ${CMAKE_DL_LIBS})

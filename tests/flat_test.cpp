@@ -1,0 +1,267 @@
+// Flat shading against the contract, in images: "lighting is evaluated once per face, with the
+// face normal, at the face's centroid (the mean of its vertices), and the whole face gets that
+// colour"; a polygon of more than three vertices is drawn as a fan from its first vertex and
+// every triangle of the fan gets the whole polygon's values. The polygon here is a hexagon
+// whose corners alternate in depth, so its fan triangles' own normals and centroids are far
+// from the polygon's: a renderer that lit a triangle's values would show 4 colours, or one
+// wrong colour. Newell's normal and the centroid are worked out below with this file's own
+// arithmetic; the camera, model and lights come from tests/contract.hpp; the CPU reference
+// (lighting/model.hpp) is only asked for the equation at that one point.
+// Metric: every pixel the polygon covers must be one colour (exact), within 2/255 per channel
+// of the prediction.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include "app/offscreen.hpp"
+#include "contract.hpp"
+#include "offscreen_render.hpp"
+#include "lighting/model.hpp"
+#include "lighting/scene_json.hpp"
+#include "lighting/vtk_scene.hpp"
+#include "meshio/read.hpp"
+
+using namespace meshlit;
+
+namespace {
+
+// Corners of a hexagon of radius 1 about the z axis, counter-clockwise seen from +z, their z
+// alternating +-0.3 (so the fan triangles (0,1,2), (0,2,3), ... tilt different ways).
+std::vector<std::array<double, 3>> hexagon() {
+  std::vector<std::array<double, 3>> p;
+  for (int i = 0; i < 6; ++i) {
+    const double a = contract::rad(60.0 * i + 10);
+    p.push_back({std::cos(a), 0.8 * std::sin(a), i % 2 ? -0.3 : 0.3});
+  }
+  return p;
+}
+
+// Newell's method, written out: n_x = sum (y_i - y_j)(z_i + z_j) over edges i -> j, and so on.
+glm::dvec3 newell(const std::vector<std::array<double, 3>>& p) {
+  glm::dvec3 n(0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& a = p[i];
+    const auto& b = p[(i + 1) % p.size()];
+    n.x += (a[1] - b[1]) * (a[2] + b[2]);
+    n.y += (a[2] - b[2]) * (a[0] + b[0]);
+    n.z += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  return n;
+}
+
+// "cross": (p1 - p0) x (p2 - p0).
+glm::dvec3 first_three(const std::vector<std::array<double, 3>>& p) {
+  const glm::dvec3 p0(p[0][0], p[0][1], p[0][2]), p1(p[1][0], p[1][1], p[1][2]),
+      p2(p[2][0], p[2][1], p[2][2]);
+  return glm::cross(p1 - p0, p2 - p0);
+}
+
+Scene scene_of(const std::string& extra_json) {
+  nlohmann::json scene = nlohmann::json::parse(R"({"size": [160, 120], "shading": "flat",
+      "background": [0, 0, 0],
+      "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]},
+      "lights": [{"position": [0.6, 0.4, 1.0, 1]}],
+      "material": {"diffuse": [0.6, 0.45, 0.3, 1], "specular": [0.4, 0.4, 0.4, 1], "shininess": 12}})");
+  const nlohmann::json extra = nlohmann::json::parse("{" + extra_json + "}");
+  for (auto& [key, value] : extra.items()) scene[key] = value;
+  return parse_scene(scene.dump(), "flat test scene");
+}
+
+struct Result {
+  std::map<int, int> colours;  // packed RGB -> pixels, background left out
+  glm::ivec3 want{0};
+  bool back = false;  // the side the prediction lit
+};
+
+Result render_hexagon(const Scene& s) {
+  const std::vector<std::array<double, 3>> corners = hexagon();
+  const LoadedMesh mesh = mesh_from_polygons(corners, {{0, 1, 2, 3, 4, 5}}, "hexagon");
+  const test::Rendered r = test::render_offscreen(mesh, s);
+
+  glm::dvec3 centroid(0);
+  std::vector<contract::V3> points;
+  for (const auto& c : corners) {
+    centroid += glm::dvec3(c[0], c[1], c[2]) / double(corners.size());
+    points.push_back({c[0], c[1], c[2]});
+  }
+  const glm::dmat4 model = contract::model(s.transform);
+  const glm::dmat4 view = contract::view(contract::camera(s, points));
+  const glm::dmat4 mv = view * model;
+  const glm::dvec3 p = glm::dvec3(mv * glm::dvec4(centroid, 1));
+  const glm::dvec3 face =
+      s.normals.face == FaceNormalSource::cross ? first_three(corners) : newell(corners);
+  const glm::dvec3 n = contract::unit(glm::transpose(glm::inverse(glm::dmat3(mv))) * face);
+  // The fan's triangles all face as the polygon does here (the camera is on its axis), and
+  // with the normal through the inverse transpose a mirror's swapped winding cancels out:
+  // the polygon faces the eye when its normal does.
+  Result out;
+  out.back = s.two_sided && glm::dot(n, -p) <= 0;
+  const Material front = resolve(Material{}, s.material), back = resolve(front, s.back_material);
+  const Shade sh = shade(p, out.back ? -n : n, out.back ? back : front, s.global_ambient,
+                         contract::eye_lights(s.lights, view, model), s.specular);
+  for (int k = 0; k < 3; ++k) out.want[k] = int(std::lround(sh.colour[k] * 255));
+  for (std::size_t i = 0; i + 2 < r.rgb.size(); i += 3) {
+    const int c = r.rgb[i] << 16 | r.rgb[i + 1] << 8 | r.rgb[i + 2];
+    if (c != 0) ++out.colours[c];
+  }
+  return out;
+}
+
+void expect_one_colour(const Result& r) {
+  ASSERT_FALSE(r.colours.empty()) << "the polygon is not in the image";
+  std::string seen;
+  int pixels = 0;
+  for (const auto& [c, count] : r.colours) {
+    seen += " (" + std::to_string(c >> 16) + "," + std::to_string((c >> 8) & 255) + "," +
+            std::to_string(c & 255) + ")x" + std::to_string(count);
+    pixels += count;
+  }
+  EXPECT_GT(pixels, 2000) << "the polygon covers too little of the image";
+  EXPECT_EQ(r.colours.size(), 1u) << "colours over the polygon:" << seen;
+  const int got = r.colours.rbegin()->first;  // the largest packed value, if several
+  const glm::ivec3 g(got >> 16, (got >> 8) & 255, got & 255);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(g[k], r.want[k], 2) << "channel " << k << "; predicted (" << r.want.r << ","
+                                    << r.want.g << "," << r.want.b << "), rendered" << seen;
+}
+
+}  // namespace
+
+TEST(FlatPolygon, fanGetsOneColourLitAtTheCentroidWithNewellsNormal) {
+  const Result r = render_hexagon(scene_of(""));
+  EXPECT_FALSE(r.back);
+  expect_one_colour(r);
+}
+
+TEST(FlatPolygon, crossNormalIsTheFirstTrianglesForTheWholeFan) {
+  const Result r = render_hexagon(scene_of(R"("normals": {"face": "cross"})"));
+  expect_one_colour(r);
+}
+
+TEST(FlatPolygon, directionalLightWithoutHighlightNeedsNoCentroid) {
+  // The shader reads no position for this scene (no point light, no highlight): the colour
+  // still comes from the face normal alone.
+  const Result r = render_hexagon(scene_of(
+      R"("lights": [{"position": [0.3, 0.5, 1, 0]}], "material": {"diffuse": [0.9, 0.5, 0.2, 1]})"));
+  expect_one_colour(r);
+}
+
+TEST(FlatPolygon, seenFromBehindTwoSidedUsesTheNegatedNormalAndBackMaterial) {
+  const Result r = render_hexagon(scene_of(
+      R"("two_sided": true, "camera": {"position": [0, 0, -5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]},
+         "lights": [{"position": [-0.5, 0.4, -1.2, 1]}],
+         "back_material": {"diffuse": [0.2, 0.4, 1, 1], "specular": [0.3, 0.3, 0.3, 1]})"));
+  EXPECT_TRUE(r.back);
+  expect_one_colour(r);
+}
+
+TEST(FlatPolygon, seenFromBehindOneSidedIsLitWithItsOwnNormal) {
+  const Result r = render_hexagon(scene_of(
+      R"("camera": {"position": [0, 0, -5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]},
+         "global_ambient": [0.3, 0.3, 0.3, 1], "lights": [{"position": [0.5, 0.4, 1.5, 1]}])"));
+  EXPECT_FALSE(r.back);
+  expect_one_colour(r);
+}
+
+TEST(FlatPolygon, mirroredTwoSidedKeepsItsOutsideTheFront) {
+  // det M < 0 turns the screen winding round; the contract turns it back.
+  const Result r = render_hexagon(scene_of(
+      R"("two_sided": true, "transform": [{"scale": [-1, 1, 1]}],
+         "back_material": {"diffuse": [0, 1, 0, 1]})"));
+  EXPECT_FALSE(r.back);
+  expect_one_colour(r);
+}
+
+TEST(FlatPolygon, mirroredSeenFromBehindTwoSidedIsTheBack) {
+  const Result r = render_hexagon(scene_of(
+      R"("two_sided": true, "transform": [{"scale": [-1, 1, 1]}],
+         "camera": {"position": [0, 0, -5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]},
+         "lights": [{"position": [0.5, -0.4, -1.2, 1]}],
+         "back_material": {"diffuse": [0.1, 1, 0.3, 1]})"));
+  EXPECT_TRUE(r.back);
+  expect_one_colour(r);
+}
+
+// ---------------------------------------------------------------- no work the mode does not need
+
+namespace {
+
+LoadedMesh cube() {
+  std::vector<std::array<double, 3>> p;
+  for (int i = 0; i < 8; ++i) p.push_back({double(i & 1), double((i >> 1) & 1), double(i >> 2)});
+  return mesh_from_polygons(
+      p, {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}},
+      "cube");
+}
+
+struct Program {
+  std::string vs, fs;
+  std::vector<std::string> uniforms;
+};
+
+Program program_for(const Scene& s) {
+  OffscreenContext context(s.width, s.height);
+  SceneView view;
+  context.window()->AddRenderer(view.renderer());
+  const Material m = resolve(Material{}, s.material);
+  view.set_mesh(cube(), s);
+  view.set_scene(s, m, m, true);
+  context.window()->Render();
+  return {view.vertex_source(), view.fragment_source(), view.active_uniforms()};
+}
+
+bool contains(const std::string& s, const char* x) {
+  return s.find(x) != std::string::npos;
+}
+bool active(const Program& p, const char* name) {
+  return std::find(p.uniforms.begin(), p.uniforms.end(), name) != p.uniforms.end();
+}
+
+}  // namespace
+
+TEST(FlatMesh, drawsTheFilesVerticesOnceWithoutVertexNormals) {
+  // 8 vertices, 6 quads: 8 points drawn (not 24 corners), 12 triangles, no point normals, and
+  // one entry of face values per triangle.
+  SceneView view;
+  view.set_mesh(cube(), scene_of(""));
+  vtkPolyData* drawn = view.const_actor_input();
+  EXPECT_EQ(drawn->GetNumberOfPoints(), 8);
+  EXPECT_EQ(drawn->GetNumberOfCells(), 12);
+  EXPECT_EQ(drawn->GetPointData()->GetNormals(), nullptr);
+  EXPECT_EQ(drawn->GetPointData()->GetNumberOfArrays(), 0);
+}
+
+TEST(FlatShader, directionalMatteFetchesTheNormalOnly) {
+  const Program p = program_for(scene_of(
+      R"("lights": [{"position": [0.3, 0.5, 1, 0]}], "material": {"specular": [0, 0, 0, 1]})"));
+  EXPECT_TRUE(contains(p.fs, "meshlitFaceNormal()"));
+  EXPECT_TRUE(contains(p.fs, "meshlitShadeFront"));  // lit in the fragment shader
+  EXPECT_FALSE(contains(p.vs, "meshlitShadeFront"));
+  for (const char* absent : {"meshlitFaceCentroidOffset", "meshlitFanOriginVC", "normalMC"})
+    EXPECT_FALSE(contains(p.vs + p.fs, absent)) << absent;
+  EXPECT_TRUE(active(p, "meshlitFaceValues"));
+  EXPECT_TRUE(active(p, "meshlitNormalMatrix"));
+  EXPECT_FALSE(active(p, "meshlitModelViewLinear"));
+}
+
+TEST(FlatShader, pointLightFetchesTheCentroidToo) {
+  const Program p = program_for(scene_of(""));
+  EXPECT_TRUE(contains(p.fs, "meshlitFaceCentroidOffset()"));
+  EXPECT_TRUE(contains(p.vs, "meshlitFanOriginVC"));
+  EXPECT_FALSE(contains(p.vs, "normalMC"));
+  EXPECT_TRUE(active(p, "meshlitModelViewLinear"));
+}
