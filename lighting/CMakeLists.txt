@@ -28,6 +28,7 @@ add_library(meshlit_lighting
   vtk_image.cpp
   vtk_scene.cpp
   face_values_mapper.cpp
+  vtk_probe.cpp
   overlays.cpp
 )
 add_library(meshlit::lighting ALIAS meshlit_lighting)

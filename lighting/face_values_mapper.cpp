@@ -1,5 +1,7 @@
 #include "lighting/face_values_mapper.hpp"
 
+#include <algorithm>
+
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
 #include <vtkObjectFactory.h>
@@ -14,6 +16,28 @@
 #include <vtk_glew.h>
 
 namespace meshlit {
+
+void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_normals,
+                      vtkFloatArray* out) {
+  std::size_t triangles = 0;
+  for (std::size_t face = 0; face < table.face_count(); ++face)
+    triangles += table.face_start[face + 1] - table.face_start[face] - 2;
+  out->SetName(kFaceValuesArray);
+  out->SetNumberOfComponents(8);
+  out->SetNumberOfTuples(vtkIdType(triangles));
+  float* fv = out->GetPointer(0);
+  for (std::size_t face = 0; face < table.face_count(); ++face) {
+    const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
+    const Vec3d& first = table.points[table.corner_vertex[b]];
+    Vec3d sum(0);  // relative to the first vertex: exact for a face far from the origin
+    for (std::uint32_t c = b; c < e; ++c) sum += table.points[table.corner_vertex[c]] - first;
+    const Vec3d d = (first + sum / double(e - b)) - first;
+    const Vec3d& n = face_normals[face];
+    const float value[8] = {float(n[0]), float(n[1]), float(n[2]), 0.f,
+                            float(d[0]), float(d[1]), float(d[2]), 0.f};
+    for (std::uint32_t c = b + 1; c + 1 < e; ++c, fv += 8) std::copy(value, value + 8, fv);
+  }
+}
 
 vtkStandardNewMacro(FaceValuesMapper);
 

@@ -4,8 +4,13 @@
 // texture buffer read by gl_PrimitiveID); this one does it for any float array, so that a
 // flat-shaded mesh keeps its shared vertices instead of one vertex per face corner.
 
+#include <vector>
+
 #include <vtkOpenGLPolyDataMapper.h>
 
+#include "meshio/normals.hpp"
+
+class vtkFloatArray;
 class vtkOpenGLBufferObject;
 class vtkTextureObject;
 
@@ -14,6 +19,11 @@ namespace meshlit {
 // The input's cell data array (floats, 8 per drawn triangle, two RGBA texels) that becomes
 // the texture buffer `meshlitFaceValues` (lighting/glsl/face_values.glsl says what it holds).
 inline constexpr const char* kFaceValuesArray = "meshlitFaceValues";
+
+// Fills `out` (named kFaceValuesArray) with each drawn triangle's values, the triangles in the
+// order they are drawn: each face's fan from its first corner, faces in order.
+void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_normals,
+                      vtkFloatArray* out);
 
 class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
  public:

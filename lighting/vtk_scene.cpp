@@ -301,32 +301,14 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   normals->SetName("Normals");
   const std::size_t nc = table.corner_vertex.size();
   std::vector<vtkIdType> render_vertex;
-  vtkNew<vtkFloatArray> face_values;  // flat: see lighting/glsl/face_values.glsl
-  face_values->SetNumberOfComponents(8);
-  face_values->SetName(kFaceValuesArray);
+  vtkNew<vtkFloatArray> face_values;  // flat
   if (flat) {
     const std::size_t nv = table.points.size();
     xyz->SetNumberOfTuples(vtkIdType(nv));
     double* pp = xyz->GetPointer(0);
     for (std::size_t v = 0; v < nv; ++v)
       for (int k = 0; k < 3; ++k) pp[3 * v + k] = table.points[v][k];
-    std::size_t triangles = 0;
-    for (std::size_t face = 0; face < table.face_count(); ++face)
-      triangles += table.face_start[face + 1] - table.face_start[face] - 2;
-    face_values->SetNumberOfTuples(vtkIdType(triangles));
-    float* fv = face_values->GetPointer(0);
-    for (std::size_t face = 0; face < table.face_count(); ++face) {
-      const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
-      const Vec3d& first = table.points[table.corner_vertex[b]];
-      Vec3d sum(0);  // relative to the first vertex: exact for a face far from the origin
-      for (std::uint32_t c = b; c < e; ++c) sum += table.points[table.corner_vertex[c]] - first;
-      const Vec3d centroid = first + sum / double(e - b);
-      const Vec3d d = centroid - first;
-      const float value[8] = {float(n.face[face][0]), float(n.face[face][1]),
-                              float(n.face[face][2]), 0.f, float(d[0]), float(d[1]), float(d[2]),
-                              0.f};
-      for (std::uint32_t c = b + 1; c + 1 < e; ++c, fv += 8) std::copy(value, value + 8, fv);
-    }
+    fill_face_values(table, n.face, face_values);
   } else if (per_corner) {
     xyz->SetNumberOfTuples(vtkIdType(nc));
     normals->SetNumberOfTuples(vtkIdType(nc));
@@ -539,76 +521,6 @@ std::size_t SceneView::face_of_triangle(long long cell) const {
   // The last face whose first triangle is at or before the cell.
   const auto it = std::upper_bound(first.begin(), first.end(), std::uint64_t(cell));
   return std::size_t(it - first.begin()) - 1;
-}
-
-std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWindow* window,
-                           int x, int y) {
-  vtkNew<vtkCellPicker> picker;
-  picker->SetTolerance(0);
-  picker->PickFromListOn();
-  picker->AddPickList(view.actor());
-  // At the pixel's centre, where its fragment was shaded.
-  if (!picker->Pick(x + 0.5, y + 0.5, 0, view.renderer())) return std::nullopt;
-  Probe p;
-  picker->GetPickPosition(&p.world.x);
-  vtkCamera* cam = view.renderer()->GetActiveCamera();
-  glm::dvec3 pos, focal, up;
-  cam->GetPosition(&pos.x);
-  cam->GetFocalPoint(&focal.x);
-  cam->GetViewUp(&up.x);
-  const glm::dmat4 v = view_matrix(pos, focal, up), mv = v * view.model();
-  p.eye = glm::dvec3(v * glm::dvec4(p.world, 1));
-  // The normal the mode lights with: the picked triangle's point normals at the pick's
-  // parametric coordinates, or in flat shading its face's normal.
-  vtkPolyData* pd = view.const_actor_input();
-  vtkCell* cell = pd->GetCell(picker->GetCellId());
-  double pc[3];
-  picker->GetPCoords(pc);
-  const double w[3] = {1 - pc[0] - pc[1], pc[0], pc[1]};
-  glm::dvec3 n(0);
-  if (vtkDataArray* point_normals = pd->GetPointData()->GetNormals()) {
-    for (int k = 0; k < 3 && k < cell->GetNumberOfPoints(); ++k) {
-      glm::dvec3 nk;
-      point_normals->GetTuple(cell->GetPointId(k), &nk.x);
-      n += w[k] * nk;
-    }
-  } else if (vtkDataArray* face = pd->GetCellData()->GetArray(kFaceValuesArray)) {
-    for (int k = 0; k < 3; ++k) n[k] = face->GetComponent(picker->GetCellId(), k);  // flat
-  }
-  const glm::dmat3 nm = normal_matrix(mv);
-  p.normal_eye = safe_normalize(nm * n);
-  // Facing, as the contract has it: screen winding, swapped when det M < 0. The two cancel for
-  // the model-space winding normal taken through the inverse transpose, so that decides.
-  glm::dvec3 a, b, c;
-  pd->GetPoint(cell->GetPointId(0), &a.x);
-  pd->GetPoint(cell->GetPointId(1), &b.x);
-  pd->GetPoint(cell->GetPointId(2), &c.x);
-  const bool front_facing = glm::dot(nm * glm::cross(b - a, c - a), -p.eye) > 0;
-  p.model = glm::dvec3(glm::inverse(view.model()) * glm::dvec4(p.world, 1));
-  p.mesh_face = view.face_of_triangle(picker->GetCellId());
-  if (p.mesh_face < mesh.mesh.n_faces()) {
-    // Nearest as seen: in world space, where a non-uniform scale may have changed which it is.
-    double best = INFINITY;
-    for (const Mesh::VertexHandle v : mesh.mesh.fv_range(Mesh::FaceHandle(int(p.mesh_face)))) {
-      const Vec3d& q = mesh.mesh.point(v);
-      const double d =
-          glm::length(glm::dvec3(view.model() * glm::dvec4(q[0], q[1], q[2], 1)) - p.world);
-      if (d < best) {
-        best = d;
-        p.mesh_vertex = std::size_t(v.idx());
-      }
-    }
-    p.file = file_place(mesh, p.mesh_face, p.mesh_vertex);
-  }
-  const Scene& s = view.scene();
-  p.back = s.two_sided && !front_facing;
-  p.shade = shade(p.eye, p.back ? -p.normal_eye : p.normal_eye, p.back ? view.back() : view.front(),
-                  s.global_ambient, eye_lights(s.lights, v, view.model()), s.specular);
-  if (unsigned char* px = window->GetPixelData(x, y, x, y, 1)) {
-    p.screen = glm::ivec3(px[0], px[1], px[2]);
-    delete[] px;
-  }
-  return p;
 }
 
 const ShaderPlan& SceneView::plan() const {
