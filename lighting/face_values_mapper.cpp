@@ -8,12 +8,10 @@
 #include <vtkOpenGLBufferObject.h>
 #include <vtkOpenGLHelper.h>
 #include <vtkOpenGLRenderWindow.h>
-#include <vtkOpenGLState.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
-#include <vtk_glew.h>
 
 namespace meshlit {
 
@@ -79,23 +77,11 @@ void FaceValuesMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act) {
 
 void FaceValuesMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act) {
   vtkOpenGLPolyDataMapper::RenderPieceStart(ren, act);  // builds the buffers when stale
-  if (!have_values_) return;
-  texture_->Activate();
-  // A fan's triangles all start at the polygon's first vertex: with that vertex provoking,
-  // every triangle of a polygon hands its fragments the same flat value, bit for bit.
-  int provoking = GL_LAST_VERTEX_CONVENTION;
-  static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())
-      ->GetState()
-      ->vtkglGetIntegerv(GL_PROVOKING_VERTEX, &provoking);
-  saved_provoking_vertex_ = provoking;
-  glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
+  if (have_values_) texture_->Activate();
 }
 
 void FaceValuesMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act) {
-  if (have_values_) {
-    glProvokingVertex(GLenum(saved_provoking_vertex_));
-    texture_->Deactivate();
-  }
+  if (have_values_) texture_->Deactivate();
   vtkOpenGLPolyDataMapper::RenderPieceFinish(ren, act);
 }
 

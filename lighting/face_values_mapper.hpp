@@ -46,7 +46,6 @@ class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
   vtkTextureObject* texture_ = nullptr;
   vtkOpenGLBufferObject* buffer_ = nullptr;
   bool have_values_ = false;
-  int saved_provoking_vertex_ = 0;
 };
 
 }  // namespace meshlit

@@ -228,57 +228,65 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
   const std::string front_facing =
       plan.two_sided ? "(gl_FrontFacing != (meshlitMirrored != 0))" : "true";
 
-  if (plan.shading == Shading::phong || plan.shading == Shading::flat) {
-    const bool flat = plan.shading == Shading::flat;
-    // Flat: the vertices are shared between faces, so the face's values come by the triangle's
-    // index (gl_PrimitiveID) from a texture buffer, and the point lit is the face's centroid:
-    // its first vertex (the provoking one, passed unchanged by a flat varying) plus the
-    // offset. Every fragment of a face computes the same colour from the same inputs.
-    const bool position = !flat || plan_uses_position(plan);
-    const bool normal_used = !flat || plan_uses_normal(plan);
-    std::string fs_decl = "//VTK::Normal::Dec\n";
-    if (flat) {
-      if (normal_used || position) fs_decl += glsl::face_values;
-      if (normal_used) fs_decl += "uniform mat3 meshlitNormalMatrix;\n";
-      if (position)
-        fs_decl += std::string(glsl::face_centroid) +
-                   "flat in vec3 meshlitFanOriginVC;\nuniform mat3 meshlitModelViewLinear;\n";
-    }
-    r.push_back({false, "//VTK::Normal::Dec", fs_decl + alpha + decl});
-    std::string normal;
-    if (flat) {
-      if (normal_used)
-        normal = "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * meshlitFaceNormal());\n";
-      if (position)
-        normal +=
-            "  vec3 meshlitP = meshlitFanOriginVC + meshlitModelViewLinear * "
-            "meshlitFaceCentroidOffset();\n";
-    } else {
-      // VTK's own fragment normal code turns back faces' normals round: one-sided lighting
-      // must not, so it is replaced. Where the interpolated normal vanishes (a fold), the face
-      // normal.
-      normal =
-          "  vec3 meshlitP = vertexVCVSOutput.xyz;\n"
-          "  vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n"
-          "  if (meshlitN == vec3(0.0)) {\n"
-          "    meshlitN = meshlitNormalize(cross(dFdx(meshlitP), dFdy(meshlitP)));\n"
-          "    if (!gl_FrontFacing) meshlitN = -meshlitN;\n"
-          "  }\n";
-    }
-    normal += "  bool meshlitFront = " + front_facing + ";\n";
-    r.push_back({false, "//VTK::Normal::Impl", normal});
+  if (plan.shading == Shading::flat) {
+    // Once per triangle, in a geometry shader: the vertices are shared between faces, so the
+    // face's values come by the triangle's index (gl_PrimitiveIDIn) from a texture buffer, and
+    // the point lit is the face's centroid, its first vertex (every fan triangle's first) plus
+    // the offset. The colours reach the fragments unchanged (flat varyings).
+    const bool position = plan_uses_position(plan), normal_used = plan_uses_normal(plan);
+    std::string gs = "//VTK::System::Dec\n";
+    if (plan.two_sided) gs += "#define MESHLIT_TWO_SIDED\n";
+    gs += glsl::flat_triangle;
+    if (normal_used || position) gs += glsl::face_values;
+    if (normal_used) gs += "uniform mat3 meshlitNormalMatrix;\n";
+    if (position) gs += std::string(glsl::face_centroid) + "uniform mat3 meshlitModelViewLinear;\n";
+    gs += alpha + decl + "void main() {\n";
     // What the plan's terms do not read is not fetched: a constant stands in.
-    const std::string p = position ? "meshlitP" : "vec3(0.0)";
-    const std::string n = normal_used ? "meshlitN" : "vec3(0.0)";
-    std::string light = "  gl_FragData[0] = meshlitFront ? " + side_colour(plan, "Front", p, n);
-    light += plan.two_sided ? " : " + side_colour(plan, "Back", p, "-" + n) + ";\n"
+    std::string p = "vec3(0.0)", n = "vec3(0.0)";
+    if (normal_used) {
+      gs += "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * "
+            "meshlitFaceNormal(gl_PrimitiveIDIn));\n";
+      n = "meshlitN";
+    }
+    if (position) {
+      gs += "  vec3 meshlitP = vertexVCVSOutput[0].xyz + meshlitModelViewLinear * "
+            "meshlitFaceCentroidOffset(gl_PrimitiveIDIn);\n";
+      p = "meshlitP";
+    }
+    gs += "  meshlitEmitTriangle(" + side_colour(plan, "Front", p, n) +
+          (plan.two_sided ? ",\n      " + side_colour(plan, "Back", p, "-" + n) : "") + ");\n}\n";
+    r.push_back({false, "", gs, true});
+    // VTK renames the fragment shader's VSOutput inputs to GSOutput when a geometry shader is
+    // there.
+    std::string in = "flat in vec4 meshlitColourFrontVSOutput;\n";
+    if (plan.two_sided) in += "flat in vec4 meshlitColourBackVSOutput;\nuniform int meshlitMirrored;\n";
+    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + in});
+    r.push_back({false, "//VTK::Normal::Impl", ""});
+    r.push_back({false, "//VTK::Light::Impl",
+                 plan.two_sided ? "  gl_FragData[0] = " + front_facing +
+                                      " ? meshlitColourFrontVSOutput : meshlitColourBackVSOutput;\n"
+                                : "  gl_FragData[0] = meshlitColourFrontVSOutput;\n"});
+    return r;
+  }
+  if (plan.shading == Shading::phong) {
+    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + alpha + decl});
+    // VTK's own fragment normal code turns back faces' normals round: one-sided lighting must
+    // not, so it is replaced. Where the interpolated normal vanishes (a fold), the face normal.
+    std::string normal =
+        "  vec3 meshlitP = vertexVCVSOutput.xyz;\n"
+        "  vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n"
+        "  if (meshlitN == vec3(0.0)) {\n"
+        "    meshlitN = meshlitNormalize(cross(dFdx(meshlitP), dFdy(meshlitP)));\n"
+        "    if (!gl_FrontFacing) meshlitN = -meshlitN;\n"
+        "  }\n"
+        "  bool meshlitFront = " +
+        front_facing + ";\n";
+    r.push_back({false, "//VTK::Normal::Impl", normal});
+    std::string light =
+        "  gl_FragData[0] = meshlitFront ? " + side_colour(plan, "Front", "meshlitP", "meshlitN");
+    light += plan.two_sided ? " : " + side_colour(plan, "Back", "meshlitP", "-meshlitN") + ";\n"
                             : " : vec4(0.0);\n";
     r.push_back({false, "//VTK::Light::Impl", light});
-    if (flat && position) {
-      r.push_back({true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\nflat out vec3 meshlitFanOriginVC;\n"});
-      r.push_back({true, "//VTK::PositionVC::Impl",
-                   "//VTK::PositionVC::Impl\n  meshlitFanOriginVC = vertexVCVSOutput.xyz;\n"});
-    }
     return r;
   }
   // Gouraud: light in the vertex shader, after VTK has computed the vertex position and normal

@@ -43,12 +43,13 @@ struct ShaderPlan {
 ShaderPlan plan_shader(const Scene& scene, const Material& front, const Material& back,
                        bool specialize);
 
-// One substitution in VTK's shader template: `tag` (e.g. "//VTK::Light::Impl") in the vertex or
+// One substitution in VTK's shader template (or, for flat shading, the geometry shader): `tag` (e.g. "//VTK::Light::Impl") in the vertex or
 // fragment shader becomes `code`. Where `code` itself begins with `tag`, VTK's own substitution
 // still happens and ours follows it.
 struct ShaderReplacement {
   bool vertex = false;
   std::string tag, code;
+  bool geometry = false;  // `code` is the whole geometry shader (VTK's templates have none)
 };
 
 std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan);

@@ -78,7 +78,7 @@ struct SceneView::Impl {
   ViewStats stats;
   vtkShaderProgram* last_program = nullptr;
   std::set<vtkShaderProgram*> programs_seen;
-  std::string vs, fs;
+  std::string vs, fs, gs;
   std::vector<std::string> uniforms;
   bool cpu = false;
   std::string mesh_path;
@@ -132,6 +132,7 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     if (programs_seen.insert(p).second) ++stats.program_builds;
     vs = p->GetVertexShader() ? p->GetVertexShader()->GetSource() : "";
     fs = p->GetFragmentShader() ? p->GetFragmentShader()->GetSource() : "";
+    gs = p->GetGeometryShader() ? p->GetGeometryShader()->GetSource() : "";
     uniforms.clear();
     GLint count = 0;
     glGetProgramiv(GLuint(p->GetHandle()), GL_ACTIVE_UNIFORMS, &count);
@@ -421,6 +422,7 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   if (m.cpu) {
     // Drawn unlit with the vertex colours: no shader replacements at all.
     m.actor->GetShaderProperty()->ClearAllShaderReplacements();
+    m.actor->GetShaderProperty()->SetGeometryShaderCode(nullptr);
     m.have_plan = false;
     m.actor->GetProperty()->LightingOff();
     m.mapper->ScalarVisibilityOn();
@@ -437,7 +439,8 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   auto same = [](const std::vector<ShaderReplacement>& a, const std::vector<ShaderReplacement>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
-      if (a[i].vertex != b[i].vertex || a[i].tag != b[i].tag || a[i].code != b[i].code)
+      if (a[i].vertex != b[i].vertex || a[i].geometry != b[i].geometry || a[i].tag != b[i].tag ||
+          a[i].code != b[i].code)
         return false;
     return true;
   };
@@ -445,8 +448,11 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   if (structural && !m.cpu) {
     vtkShaderProperty* sp = m.actor->GetShaderProperty();
     sp->ClearAllShaderReplacements();
+    sp->SetGeometryShaderCode(nullptr);
     for (const ShaderReplacement& r : source) {
-      if (r.vertex)
+      if (r.geometry)
+        sp->SetGeometryShaderCode(r.code.c_str());
+      else if (r.vertex)
         sp->AddVertexShaderReplacement(r.tag, true, r.code, false);
       else
         sp->AddFragmentShaderReplacement(r.tag, true, r.code, false);
@@ -534,6 +540,9 @@ std::string SceneView::vertex_source() const {
 }
 std::string SceneView::fragment_source() const {
   return impl_->fs;
+}
+std::string SceneView::geometry_source() const {
+  return impl_->gs;
 }
 std::vector<std::string> SceneView::active_uniforms() const {
   return impl_->uniforms;

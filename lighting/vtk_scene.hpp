@@ -67,6 +67,7 @@ class SceneView {
   // The vertex and fragment source of the last program VTK built, after its substitutions.
   std::string vertex_source() const;
   std::string fragment_source() const;
+  std::string geometry_source() const;  // empty but for flat shading
   // Active uniforms of the last program (glGetActiveUniform): what the compiler kept.
   std::vector<std::string> active_uniforms() const;
 

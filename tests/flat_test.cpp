@@ -209,7 +209,7 @@ LoadedMesh cube() {
 }
 
 struct Program {
-  std::string vs, fs;
+  std::string vs, gs, fs;
   std::vector<std::string> uniforms;
 };
 
@@ -221,7 +221,8 @@ Program program_for(const Scene& s) {
   view.set_mesh(cube(), s);
   view.set_scene(s, m, m, true);
   context.window()->Render();
-  return {view.vertex_source(), view.fragment_source(), view.active_uniforms()};
+  return {view.vertex_source(), view.geometry_source(), view.fragment_source(),
+          view.active_uniforms()};
 }
 
 bool contains(const std::string& s, const char* x) {
@@ -245,14 +246,14 @@ TEST(FlatMesh, drawsTheFilesVerticesOnceWithoutVertexNormals) {
   EXPECT_EQ(drawn->GetPointData()->GetNumberOfArrays(), 0);
 }
 
-TEST(FlatShader, directionalMatteFetchesTheNormalOnly) {
+TEST(FlatShader, directionalMatteLightsOncePerTriangleFromTheNormalOnly) {
   const Program p = program_for(scene_of(
       R"("lights": [{"position": [0.3, 0.5, 1, 0]}], "material": {"specular": [0, 0, 0, 1]})"));
-  EXPECT_TRUE(contains(p.fs, "meshlitFaceNormal()"));
-  EXPECT_TRUE(contains(p.fs, "meshlitShadeFront"));  // lit in the fragment shader
-  EXPECT_FALSE(contains(p.vs, "meshlitShadeFront"));
-  for (const char* absent : {"meshlitFaceCentroidOffset", "meshlitFanOriginVC", "normalMC"})
-    EXPECT_FALSE(contains(p.vs + p.fs, absent)) << absent;
+  EXPECT_TRUE(contains(p.gs, "meshlitFaceNormal(gl_PrimitiveIDIn)"));
+  EXPECT_TRUE(contains(p.gs, "meshlitShadeFront"));  // lit in the geometry shader, only there
+  EXPECT_FALSE(contains(p.vs + p.fs, "meshlitShadeFront"));
+  for (const char* absent : {"meshlitFaceCentroidOffset", "normalMC"})
+    EXPECT_FALSE(contains(p.vs + p.gs + p.fs, absent)) << absent;
   EXPECT_TRUE(active(p, "meshlitFaceValues"));
   EXPECT_TRUE(active(p, "meshlitNormalMatrix"));
   EXPECT_FALSE(active(p, "meshlitModelViewLinear"));
@@ -260,8 +261,14 @@ TEST(FlatShader, directionalMatteFetchesTheNormalOnly) {
 
 TEST(FlatShader, pointLightFetchesTheCentroidToo) {
   const Program p = program_for(scene_of(""));
-  EXPECT_TRUE(contains(p.fs, "meshlitFaceCentroidOffset()"));
-  EXPECT_TRUE(contains(p.vs, "meshlitFanOriginVC"));
+  EXPECT_TRUE(contains(p.gs, "meshlitFaceCentroidOffset(gl_PrimitiveIDIn)"));
   EXPECT_FALSE(contains(p.vs, "normalMC"));
   EXPECT_TRUE(active(p, "meshlitModelViewLinear"));
+}
+
+TEST(FlatShader, otherModesHaveNoGeometryStage) {
+  for (const char* shading : {R"("shading": "gouraud")", R"("shading": "phong")"}) {
+    const Program p = program_for(scene_of(shading));
+    EXPECT_TRUE(p.gs.empty()) << shading;
+  }
 }
