@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-specialize", o.no_specialize,
                "one shader holding every feature, for comparison");
   app.add_option("--dump-shaders", o.dump_dir,
-                 "write the vertex and fragment source as compiled into DIR");
+                 "write the vertex and fragment source as compiled into DIR (and, with flat "
+                 "shading, the geometry shader's)");
   app.add_flag(
       "--stats", o.stats,
       "print one JSON line of stage times (ms) on stdout: read_ms, context_ms (the GL "

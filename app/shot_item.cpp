@@ -195,6 +195,9 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
     write_file_atomically((fs::path(o.dump_dir) / "vertex.glsl").string(), view.vertex_source());
     write_file_atomically((fs::path(o.dump_dir) / "fragment.glsl").string(),
                           view.fragment_source());
+    if (!view.geometry_source().empty())  // flat shading lights in a geometry stage
+      write_file_atomically((fs::path(o.dump_dir) / "geometry.glsl").string(),
+                            view.geometry_source());
   }
 
   t = Clock::now();

@@ -309,6 +309,7 @@ output_test(out_shotKilledLeavesNothing "cli;osmesa" "for w in 0.1 0.2 0.3 0.4 0
 # --dump-shaders: DIR is created if missing; one that cannot be, or a file in it that cannot
 # be written, is exit 1 with one line and no image.
 output_test(out_shotDumpShadersWritten "cli;osmesa" "${shot} ${cube} --size 32x24 --dump-shaders new/sh -o x.png && test -s new/sh/vertex.glsl && test -s new/sh/fragment.glsl && cd new/sh && ${only} 'fragment.glsl vertex.glsl '")
+output_test(out_shotDumpShadersFlatHasGeometry "cli;osmesa" "${shot} ${cube} --size 32x24 --shading flat --dump-shaders sh -o x.png && grep -q gl_PrimitiveIDIn sh/geometry.glsl && cd sh && ${only} 'fragment.glsl geometry.glsl vertex.glsl '")
 output_test(out_shotDumpShadersFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/sh: cannot create the folder: Not a directory' ${shot} ${cube} --size 32x24 --dump-shaders f/sh -o x.png && ${only} 'f '")
 output_test(out_shotDumpShadersUnwritable "cli;osmesa" "mkdir sh && (ulimit -f 1; trap '' XFSZ; ${expect} 1 'sh/vertex.glsl: cannot write: File too large' ${shot} ${cube} --size 32x24 --dump-shaders sh -o x.png) && ${only} 'sh ' && test -z \"$(ls -A sh)\"")
 output_test(out_studyFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/s: cannot create the folder: Not a directory' env -u DISPLAY $<TARGET_FILE:meshlit-study> --quick --out f/s && ${only} 'f '")
