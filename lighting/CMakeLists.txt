@@ -27,6 +27,8 @@ add_library(meshlit_lighting
   study_robustness.cpp
   vtk_image.cpp
   vtk_scene.cpp
+  face_values_mapper.cpp
+  vtk_probe.cpp
   overlays.cpp
 )
 add_library(meshlit::lighting ALIAS meshlit_lighting)

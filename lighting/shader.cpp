@@ -142,6 +142,31 @@ std::string side_colour(const ShaderPlan& plan, const std::string& name, const s
          "Alpha)";
 }
 
+// Whether a side's shade function reads the lit point P: the view vector (a highlight) and
+// point lights do; directional lights without highlights do not.
+bool uses_position(const SidePlan& side) {
+  if (side.any_specular()) return true;
+  for (const LightPlan& l : side.lights)
+    if (l.point && (l.ambient || l.diffuse || l.specular)) return true;
+  return false;
+}
+
+// Whether it reads the normal n: the n.l of diffuse and highlights, and a point light's
+// fallback direction; emissive, global and directional ambient terms do not.
+bool uses_normal(const SidePlan& side) {
+  for (const LightPlan& l : side.lights)
+    if (l.diffuse || l.specular || (l.point && l.ambient)) return true;
+  return false;
+}
+
+bool plan_uses_position(const ShaderPlan& plan) {
+  return uses_position(plan.front) || (plan.two_sided && uses_position(plan.back));
+}
+
+bool plan_uses_normal(const ShaderPlan& plan) {
+  return uses_normal(plan.front) || (plan.two_sided && uses_normal(plan.back));
+}
+
 }  // namespace
 
 ShaderPlan plan_shader(const Scene& scene, const Material& front, const Material& back,
@@ -173,7 +198,11 @@ std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
   u.push_back("meshlitFrontAlpha");
   if (plan.two_sided) u.push_back("meshlitBackAlpha");
   if (plan.two_sided || plan.shading == Shading::phong) u.push_back("meshlitMirrored");
-  if (plan.shading == Shading::flat) u.push_back("meshlitModelViewLinear");
+  if (plan.shading == Shading::flat) {
+    if (plan_uses_normal(plan) || plan_uses_position(plan)) u.push_back("meshlitFaceValues");
+    if (plan_uses_normal(plan)) u.push_back("meshlitNormalMatrix");
+    if (plan_uses_position(plan)) u.push_back("meshlitModelViewLinear");
+  }
   return u;
 }
 
@@ -186,6 +215,46 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
   const std::string front_facing =
       plan.two_sided ? "(gl_FrontFacing != (meshlitMirrored != 0))" : "true";
 
+  if (plan.shading == Shading::flat) {
+    // Once per triangle, in a geometry shader: the vertices are shared between faces, so the
+    // face's values come by the triangle's index (gl_PrimitiveIDIn) from a texture buffer, and
+    // the point lit is the face's centroid, its first vertex (every fan triangle's first) plus
+    // the offset. The colours reach the fragments unchanged (flat varyings).
+    const bool position = plan_uses_position(plan), normal_used = plan_uses_normal(plan);
+    std::string gs = "//VTK::System::Dec\n";
+    if (plan.two_sided) gs += "#define MESHLIT_TWO_SIDED\n";
+    gs += glsl::flat_triangle;
+    if (normal_used || position) gs += glsl::face_values;
+    if (normal_used) gs += "uniform mat3 meshlitNormalMatrix;\n";
+    if (position) gs += std::string(glsl::face_centroid) + "uniform mat3 meshlitModelViewLinear;\n";
+    gs += alpha + decl + "void main() {\n";
+    // What the plan's terms do not read is not fetched: a constant stands in.
+    std::string p = "vec3(0.0)", n = "vec3(0.0)";
+    if (normal_used) {
+      gs += "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * "
+            "meshlitFaceNormal(gl_PrimitiveIDIn));\n";
+      n = "meshlitN";
+    }
+    if (position) {
+      gs += "  vec3 meshlitP = vertexVCVSOutput[0].xyz + meshlitModelViewLinear * "
+            "meshlitFaceCentroidOffset(gl_PrimitiveIDIn);\n";
+      p = "meshlitP";
+    }
+    gs += "  meshlitEmitTriangle(" + side_colour(plan, "Front", p, n) +
+          (plan.two_sided ? ",\n      " + side_colour(plan, "Back", p, "-" + n) : "") + ");\n}\n";
+    r.push_back({false, "", gs, true});
+    // VTK renames the fragment shader's VSOutput inputs to GSOutput when a geometry shader is
+    // there.
+    std::string in = "flat in vec4 meshlitColourFrontVSOutput;\n";
+    if (plan.two_sided) in += "flat in vec4 meshlitColourBackVSOutput;\nuniform int meshlitMirrored;\n";
+    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + in});
+    r.push_back({false, "//VTK::Normal::Impl", ""});
+    r.push_back({false, "//VTK::Light::Impl",
+                 plan.two_sided ? "  gl_FragData[0] = " + front_facing +
+                                      " ? meshlitColourFrontVSOutput : meshlitColourBackVSOutput;\n"
+                                : "  gl_FragData[0] = meshlitColourFrontVSOutput;\n"});
+    return r;
+  }
   if (plan.shading == Shading::phong) {
     // The fold fallback below needs meshlitMirrored one-sided too.
     const std::string mirrored = plan.two_sided ? "" : "uniform int meshlitMirrored;\n";
@@ -230,33 +299,20 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
     r.push_back({false, "//VTK::Light::Impl", light});
     return r;
   }
-  // Gouraud (and flat, once per face): light in the vertex shader, after VTK has computed the
-  // vertex position and normal in eye coordinates, and hand the colours to the fragments.
+  // Gouraud: light in the vertex shader, after VTK has computed the vertex position and normal
+  // in eye coordinates, and hand the colours to the fragments.
   std::string out = "out vec4 meshlitColourFront;\n";
   std::string in = "in vec4 meshlitColourFront;\n";
   if (plan.two_sided) {
     out += "out vec4 meshlitColourBack;\n";
     in += "in vec4 meshlitColourBack;\n";
   }
-  // Flat: every corner of a face carries the face normal and the offset to the face's centroid
-  // (the mean of its vertices), so each corner lights the same point with the same normal.
-  // The offset is a difference, taken to eye coordinates by the model-view's linear part; the
-  // corner itself goes through VTK's matrices (which include its shift and scale).
-  const bool flat = plan.shading == Shading::flat;
-  const std::string flat_decl =
-      flat ? "in vec3 meshlitCentroidOffset;\nuniform mat3 meshlitModelViewLinear;\n" : "";
-  const std::string p = flat ? "meshlitP" : "vertexVCVSOutput.xyz";
-  r.push_back(
-      {true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + out + flat_decl + alpha + decl});
+  r.push_back({true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + out + alpha + decl});
   std::string vs =
       "//VTK::PositionVC::Impl\n  {\n    vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n";
-  if (flat)
-    vs +=
-        "    vec3 meshlitP = vertexVCVSOutput.xyz + meshlitModelViewLinear * "
-        "meshlitCentroidOffset;\n";
-  vs += "    meshlitColourFront = " + side_colour(plan, "Front", p, "meshlitN") + ";\n";
+  vs += "    meshlitColourFront = " + side_colour(plan, "Front", "vertexVCVSOutput.xyz", "meshlitN") + ";\n";
   if (plan.two_sided)
-    vs += "    meshlitColourBack = " + side_colour(plan, "Back", p, "-meshlitN") + ";\n";
+    vs += "    meshlitColourBack = " + side_colour(plan, "Back", "vertexVCVSOutput.xyz", "-meshlitN") + ";\n";
   vs += "  }\n";
   r.push_back({true, "//VTK::PositionVC::Impl", vs});
   r.push_back(

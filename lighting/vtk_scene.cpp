@@ -5,12 +5,14 @@
 #include <chrono>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <cmath>
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCell.h>
+#include <vtkCellData.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkCullerCollection.h>
@@ -37,6 +39,7 @@
 #include <glm/matrix.hpp>
 
 #include "lighting/camera.hpp"
+#include "lighting/face_values_mapper.hpp"
 #include "lighting/model.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/normals.hpp"
@@ -66,7 +69,7 @@ struct CameraInputs {
 struct SceneView::Impl {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkActor> actor;
-  vtkNew<vtkOpenGLPolyDataMapper> mapper;
+  vtkNew<FaceValuesMapper> mapper;
   vtkNew<vtkCallbackCommand> on_update;
   vtkNew<vtkPolyData> polydata;
   Scene scene;
@@ -78,7 +81,7 @@ struct SceneView::Impl {
   ViewStats stats;
   vtkShaderProgram* last_program = nullptr;
   std::set<vtkShaderProgram*> programs_seen;
-  std::string vs, fs;
+  std::string vs, fs, gs;
   std::vector<std::string> uniforms;
   bool cpu = false;
   std::string mesh_path;
@@ -164,6 +167,7 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     if (programs_seen.insert(p).second) ++stats.program_builds;
     vs = p->GetVertexShader() ? p->GetVertexShader()->GetSource() : "";
     fs = p->GetFragmentShader() ? p->GetFragmentShader()->GetSource() : "";
+    gs = p->GetGeometryShader() ? p->GetGeometryShader()->GetSource() : "";
     uniforms.clear();
     GLint count = 0;
     glGetProgramiv(GLuint(p->GetHandle()), GL_ACTIVE_UNIFORMS, &count);
@@ -215,6 +219,11 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(linear[c][r]);  // column-major, as GL takes it
   p->SetUniformMatrix3x3("meshlitModelViewLinear", mv);
+  // Flat shading's face normals come from a texture buffer, not through VTK's normal matrix.
+  const glm::dmat3 nm = normal_matrix(view * model);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(nm[c][r]);
+  p->SetUniformMatrix3x3("meshlitNormalMatrix", mv);
 }
 
 void SceneView::Impl::cpu_colours() {
@@ -228,6 +237,8 @@ void SceneView::Impl::cpu_colours() {
   const std::vector<EyeLight> lights = eye_lights(scene.lights, view, model);
   vtkPoints* points = polydata->GetPoints();
   vtkDataArray* normals = polydata->GetPointData()->GetNormals();
+  // Flat shading's vertices carry no normal; its callers ask for Gouraud (shot_item.cpp).
+  if (!normals) throw std::logic_error("CPU lighting is per vertex: Gouraud shading only");
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetName("meshlitColours");
   colours->SetNumberOfComponents(4);
@@ -307,10 +318,11 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
         lm.path, "",
         "the scene asks for the file's vertex normals (normals.vertex \"file\") and it has none");
 
-  // Render vertices: one per normal slot, or one per face corner where every corner has a
-  // normal of its own (flat shading, and the file's own normals).
+  // Render vertices: one per normal slot; one per face corner where every corner has a normal
+  // of its own (the file's own normals); flat shading needs none, its per-face values go to a
+  // texture buffer, one entry per drawn triangle, and its vertices stay shared.
   const bool flat = scene.shading == Shading::flat;
-  const bool per_corner = flat || from_file;
+  const bool per_corner = from_file && !flat;
   Normals<double> n;
   if (flat)
     compute_face_normals<double>(table, o.face, n.face);
@@ -330,40 +342,29 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   normals->SetNumberOfComponents(3);
   normals->SetName("Normals");
   const std::size_t nc = table.corner_vertex.size();
-  std::vector<vtkIdType> render_vertex(nc);
-  vtkNew<vtkFloatArray> offsets;  // flat: corner to centroid
-  offsets->SetNumberOfComponents(3);
-  offsets->SetName("meshlitCentroidOffset");
-  if (per_corner) {
+  std::vector<vtkIdType> render_vertex;
+  vtkNew<vtkFloatArray> face_values;  // flat
+  if (flat) {
+    const std::size_t nv = table.points.size();
+    xyz->SetNumberOfTuples(vtkIdType(nv));
+    double* pp = xyz->GetPointer(0);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) pp[3 * v + k] = table.points[v][k];
+    fill_face_values(table, n.face, face_values);
+  } else if (per_corner) {
     xyz->SetNumberOfTuples(vtkIdType(nc));
     normals->SetNumberOfTuples(vtkIdType(nc));
-    offsets->SetNumberOfTuples(vtkIdType(nc));
     double* pp = xyz->GetPointer(0);
     float* np = normals->GetPointer(0);
-    float* op = offsets->GetPointer(0);
-    for (std::size_t face = 0; face < table.face_count(); ++face) {
-      Vec3d centroid(0);
-      const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
-      for (std::uint32_t c = b; c < e; ++c)
-        centroid += table.points[table.corner_vertex[c]] - table.points[table.corner_vertex[b]];
-      centroid = table.points[table.corner_vertex[b]] + centroid / double(e - b);
-      for (std::uint32_t c = b; c < e; ++c) {
-        const Vec3d& p = table.points[table.corner_vertex[c]];
-        const Vec3d d = centroid - p;
-        // Flat is the face normal whatever the normals' source: the contract's flat face is
-        // one colour. The file's normals are per corner only for Gouraud and Phong.
-        const Vec3d nn = flat ? n.face[face] : lm.file_corner_normals[c];
-        for (int k = 0; k < 3; ++k) {
-          pp[3 * c + k] = p[k];
-          op[3 * c + k] = float(d[k]);
-          np[3 * c + k] = float(nn[k]);
-        }
-        render_vertex[c] = vtkIdType(c);
+    render_vertex.resize(nc);
+    for (std::size_t c = 0; c < nc; ++c) {
+      const Vec3d& p = table.points[table.corner_vertex[c]];
+      for (int k = 0; k < 3; ++k) {
+        pp[3 * c + k] = p[k];
+        np[3 * c + k] = float(lm.file_corner_normals[c][k]);
       }
+      render_vertex[c] = vtkIdType(c);
     }
-    impl_->polydata->GetPointData()->AddArray(offsets);
-    impl_->mapper->MapDataArrayToVertexAttribute("meshlitCentroidOffset", "meshlitCentroidOffset",
-                                                 vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   } else {
     const std::size_t slots = n.vertex.size();
     xyz->SetNumberOfTuples(vtkIdType(slots));
@@ -377,6 +378,7 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
         np[3 * s + k] = float(n.vertex[s][k]);
       }
     }
+    render_vertex.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) render_vertex[c] = vtkIdType(n.slot_of_corner(table, c));
   }
   vtkNew<vtkPoints> points;
@@ -423,9 +425,13 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
     for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++t) {
       off[t] = std::int32_t(3 * t);
-      con[3 * t] = std::int32_t(render_vertex[b]);
-      con[3 * t + 1] = std::int32_t(render_vertex[c]);
-      con[3 * t + 2] = std::int32_t(render_vertex[c + 1]);
+      // Flat draws the file's vertices themselves.
+      auto vertex = [&](std::uint32_t k) {
+        return std::int32_t(flat ? vtkIdType(table.corner_vertex[k]) : render_vertex[k]);
+      };
+      con[3 * t] = vertex(b);
+      con[3 * t + 1] = vertex(c);
+      con[3 * t + 2] = vertex(c + 1);
     }
   }
   off[triangles] = std::int32_t(3 * triangles);
@@ -437,7 +443,13 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   impl_->unreferenced = std::move(unreferenced);
   impl_->reach.reset();
   impl_->polydata->SetPoints(points);
-  impl_->polydata->GetPointData()->SetNormals(normals);
+  // Only the arrays this mode draws with: the last mesh's are dropped.
+  impl_->polydata->GetPointData()->Initialize();
+  impl_->polydata->GetCellData()->Initialize();
+  if (flat)
+    impl_->polydata->GetCellData()->AddArray(face_values);
+  else
+    impl_->polydata->GetPointData()->SetNormals(normals);
   impl_->polydata->SetPolys(tris);
   impl_->polydata->Modified();
 }
@@ -493,6 +505,7 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   if (m.cpu) {
     // Drawn unlit with the vertex colours: no shader replacements at all.
     m.actor->GetShaderProperty()->ClearAllShaderReplacements();
+    m.actor->GetShaderProperty()->SetGeometryShaderCode(nullptr);
     m.have_plan = false;
     m.actor->GetProperty()->LightingOff();
     m.mapper->ScalarVisibilityOn();
@@ -509,7 +522,8 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   auto same = [](const std::vector<ShaderReplacement>& a, const std::vector<ShaderReplacement>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
-      if (a[i].vertex != b[i].vertex || a[i].tag != b[i].tag || a[i].code != b[i].code)
+      if (a[i].vertex != b[i].vertex || a[i].geometry != b[i].geometry || a[i].tag != b[i].tag ||
+          a[i].code != b[i].code)
         return false;
     return true;
   };
@@ -517,8 +531,11 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   if (structural && !m.cpu) {
     vtkShaderProperty* sp = m.actor->GetShaderProperty();
     sp->ClearAllShaderReplacements();
+    sp->SetGeometryShaderCode(nullptr);
     for (const ShaderReplacement& r : source) {
-      if (r.vertex)
+      if (r.geometry)
+        sp->SetGeometryShaderCode(r.code.c_str());
+      else if (r.vertex)
         sp->AddVertexShaderReplacement(r.tag, true, r.code, false);
       else
         sp->AddFragmentShaderReplacement(r.tag, true, r.code, false);
@@ -594,72 +611,6 @@ std::size_t SceneView::face_of_triangle(long long cell) const {
   return std::size_t(it - first.begin()) - 1;
 }
 
-std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWindow* window,
-                           int x, int y) {
-  vtkNew<vtkCellPicker> picker;
-  picker->SetTolerance(0);
-  picker->PickFromListOn();
-  picker->AddPickList(view.actor());
-  // At the pixel's centre, where its fragment was shaded.
-  if (!picker->Pick(x + 0.5, y + 0.5, 0, view.renderer())) return std::nullopt;
-  Probe p;
-  picker->GetPickPosition(&p.world.x);
-  vtkCamera* cam = view.renderer()->GetActiveCamera();
-  glm::dvec3 pos, focal, up;
-  cam->GetPosition(&pos.x);
-  cam->GetFocalPoint(&focal.x);
-  cam->GetViewUp(&up.x);
-  const glm::dmat4 v = view_matrix(pos, focal, up), mv = v * view.model();
-  p.eye = glm::dvec3(v * glm::dvec4(p.world, 1));
-  // The normal the mode lights with: the picked triangle's point normals at the pick's
-  // parametric coordinates (flat corners all carry the face normal).
-  vtkPolyData* pd = view.const_actor_input();
-  vtkCell* cell = pd->GetCell(picker->GetCellId());
-  double pc[3];
-  picker->GetPCoords(pc);
-  const double w[3] = {1 - pc[0] - pc[1], pc[0], pc[1]};
-  glm::dvec3 n(0);
-  for (int k = 0; k < 3 && k < cell->GetNumberOfPoints(); ++k) {
-    glm::dvec3 nk;
-    pd->GetPointData()->GetNormals()->GetTuple(cell->GetPointId(k), &nk.x);
-    n += w[k] * nk;
-  }
-  const glm::dmat3 nm = normal_matrix(mv);
-  p.normal_eye = safe_normalize(nm * n);
-  // Facing, as the contract has it: screen winding, swapped when det M < 0. The two cancel for
-  // the model-space winding normal taken through the inverse transpose, so that decides.
-  glm::dvec3 a, b, c;
-  pd->GetPoint(cell->GetPointId(0), &a.x);
-  pd->GetPoint(cell->GetPointId(1), &b.x);
-  pd->GetPoint(cell->GetPointId(2), &c.x);
-  const bool front_facing = glm::dot(nm * glm::cross(b - a, c - a), -p.eye) > 0;
-  p.model = glm::dvec3(glm::inverse(view.model()) * glm::dvec4(p.world, 1));
-  p.mesh_face = view.face_of_triangle(picker->GetCellId());
-  if (p.mesh_face < mesh.mesh.n_faces()) {
-    // Nearest as seen: in world space, where a non-uniform scale may have changed which it is.
-    double best = INFINITY;
-    for (const Mesh::VertexHandle v : mesh.mesh.fv_range(Mesh::FaceHandle(int(p.mesh_face)))) {
-      const Vec3d& q = mesh.mesh.point(v);
-      const double d =
-          glm::length(glm::dvec3(view.model() * glm::dvec4(q[0], q[1], q[2], 1)) - p.world);
-      if (d < best) {
-        best = d;
-        p.mesh_vertex = std::size_t(v.idx());
-      }
-    }
-    p.file = file_place(mesh, p.mesh_face, p.mesh_vertex);
-  }
-  const Scene& s = view.scene();
-  p.back = s.two_sided && !front_facing;
-  p.shade = shade(p.eye, p.back ? -p.normal_eye : p.normal_eye, p.back ? view.back() : view.front(),
-                  s.global_ambient, eye_lights(s.lights, v, view.model()), s.specular);
-  if (unsigned char* px = window->GetPixelData(x, y, x, y, 1)) {
-    p.screen = glm::ivec3(px[0], px[1], px[2]);
-    delete[] px;
-  }
-  return p;
-}
-
 const ShaderPlan& SceneView::plan() const {
   return impl_->plan;
 }
@@ -671,6 +622,9 @@ std::string SceneView::vertex_source() const {
 }
 std::string SceneView::fragment_source() const {
   return impl_->fs;
+}
+std::string SceneView::geometry_source() const {
+  return impl_->gs;
 }
 std::vector<std::string> SceneView::active_uniforms() const {
   return impl_->uniforms;

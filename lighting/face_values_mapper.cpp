@@ -1,0 +1,95 @@
+#include "lighting/face_values_mapper.hpp"
+
+#include <algorithm>
+
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLBufferObject.h>
+#include <vtkOpenGLHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureObject.h>
+
+namespace meshlit {
+
+void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_normals,
+                      vtkFloatArray* out) {
+  std::size_t triangles = 0;
+  for (std::size_t face = 0; face < table.face_count(); ++face)
+    triangles += table.face_start[face + 1] - table.face_start[face] - 2;
+  out->SetName(kFaceValuesArray);
+  out->SetNumberOfComponents(8);
+  out->SetNumberOfTuples(vtkIdType(triangles));
+  float* fv = out->GetPointer(0);
+  for (std::size_t face = 0; face < table.face_count(); ++face) {
+    const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
+    const Vec3d& first = table.points[table.corner_vertex[b]];
+    Vec3d sum(0);  // relative to the first vertex: exact for a face far from the origin
+    for (std::uint32_t c = b; c < e; ++c) sum += table.points[table.corner_vertex[c]] - first;
+    const Vec3d d = (first + sum / double(e - b)) - first;
+    const Vec3d& n = face_normals[face];
+    const float value[8] = {float(n[0]), float(n[1]), float(n[2]), 0.f,
+                            float(d[0]), float(d[1]), float(d[2]), 0.f};
+    for (std::uint32_t c = b + 1; c + 1 < e; ++c, fv += 8) std::copy(value, value + 8, fv);
+  }
+}
+
+vtkStandardNewMacro(FaceValuesMapper);
+
+FaceValuesMapper::FaceValuesMapper()
+    : texture_(vtkTextureObject::New()), buffer_(vtkOpenGLBufferObject::New()) {
+  buffer_->SetType(vtkOpenGLBufferObject::TextureBuffer);
+}
+
+FaceValuesMapper::~FaceValuesMapper() {
+  texture_->Delete();
+  buffer_->Delete();
+}
+
+void FaceValuesMapper::ReleaseGraphicsResources(vtkWindow* window) {
+  texture_->ReleaseGraphicsResources(window);
+  buffer_->ReleaseGraphicsResources();
+  have_values_ = false;
+  vtkOpenGLPolyDataMapper::ReleaseGraphicsResources(window);
+}
+
+void FaceValuesMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act) {
+  vtkOpenGLPolyDataMapper::BuildBufferObjects(ren, act);
+  vtkPolyData* poly = GetInput();
+  vtkFloatArray* values =
+      poly ? vtkFloatArray::SafeDownCast(poly->GetCellData()->GetArray(kFaceValuesArray)) : nullptr;
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  have_values_ = values && values->GetNumberOfValues() >= 4;
+  if (!have_values_) {
+    // A mode without per-face values keeps no copy of the last mesh's on the GPU.
+    texture_->ReleaseGraphicsResources(window);
+    buffer_->ReleaseGraphicsResources();
+    return;
+  }
+  texture_->SetContext(window);
+  buffer_->Upload(values->GetPointer(0), std::size_t(values->GetNumberOfValues()),
+                  vtkOpenGLBufferObject::TextureBuffer);
+  texture_->CreateTextureBuffer(unsigned(values->GetNumberOfValues() / 4), 4, VTK_FLOAT, buffer_);
+}
+
+void FaceValuesMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act) {
+  vtkOpenGLPolyDataMapper::RenderPieceStart(ren, act);  // builds the buffers when stale
+  if (have_values_) texture_->Activate();
+}
+
+void FaceValuesMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act) {
+  if (have_values_) texture_->Deactivate();
+  vtkOpenGLPolyDataMapper::RenderPieceFinish(ren, act);
+}
+
+void FaceValuesMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                 vtkActor* act) {
+  vtkOpenGLPolyDataMapper::SetMapperShaderParameters(cellBO, ren, act);
+  if (have_values_ && cellBO.Program->IsUniformUsed("meshlitFaceValues"))
+    cellBO.Program->SetUniformi("meshlitFaceValues", texture_->GetTextureUnit());
+}
+
+}  // namespace meshlit
