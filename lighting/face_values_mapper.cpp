@@ -15,6 +15,11 @@
 
 namespace meshlit {
 
+std::size_t flat_triangle_limit(long long max_texels) {
+  const long long texels = max_texels > 0 ? max_texels : (1ll << 27);
+  return std::size_t(texels / 2);
+}
+
 void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_normals,
                       vtkFloatArray* out) {
   std::size_t triangles = 0;

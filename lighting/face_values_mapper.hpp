@@ -20,6 +20,11 @@ namespace meshlit {
 // the texture buffer `meshlitFaceValues` (lighting/glsl/face_values.glsl says what it holds).
 inline constexpr const char* kFaceValuesArray = "meshlitFaceValues";
 
+// The most triangles flat shading can draw when the GL holds at most `max_texels` texels in a
+// texture buffer (GL_MAX_TEXTURE_BUFFER_SIZE; two a triangle); 0 or less means none was
+// reported (no context current) and takes llvmpipe's 2^27.
+std::size_t flat_triangle_limit(long long max_texels);
+
 // Fills `out` (named kFaceValuesArray) with each drawn triangle's values, the triangles in the
 // order they are drawn: each face's fan from its first corner, faces in order.
 void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_normals,

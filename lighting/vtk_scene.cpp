@@ -350,6 +350,18 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     double* pp = xyz->GetPointer(0);
     for (std::size_t v = 0; v < nv; ++v)
       for (int k = 0; k < 3; ++k) pp[3 * v + k] = table.points[v][k];
+    // The values are two texels a triangle: past the GL's texture-buffer size they would be
+    // cut short and the faces beyond drawn with whatever the fetch returns.
+    std::size_t triangles = 0;
+    for (std::size_t face = 0; face < table.face_count(); ++face)
+      triangles += table.face_start[face + 1] - table.face_start[face] - 2;
+    GLint max_texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+    if (triangles > flat_triangle_limit(max_texels))
+      throw InputError(lm.path, "",
+                       "has " + std::to_string(triangles) + " triangles, more than the " +
+                           std::to_string(flat_triangle_limit(max_texels)) +
+                           " that flat shading can hold here (use gouraud or phong)");
     fill_face_values(table, n.face, face_values);
   } else if (per_corner) {
     xyz->SetNumberOfTuples(vtkIdType(nc));

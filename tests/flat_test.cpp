@@ -26,12 +26,14 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtk_glew.h>
 
 #include "app/offscreen.hpp"
 #include "contract.hpp"
 #include "offscreen_render.hpp"
 #include "lighting/model.hpp"
 #include "lighting/scene_json.hpp"
+#include "lighting/face_values_mapper.hpp"
 #include "lighting/vtk_scene.hpp"
 #include "meshio/read.hpp"
 
@@ -271,4 +273,18 @@ TEST(FlatShader, otherModesHaveNoGeometryStage) {
     const Program p = program_for(scene_of(shading));
     EXPECT_TRUE(p.gs.empty()) << shading;
   }
+}
+
+// Two texels a triangle: the GL's texture-buffer size halves into the triangles flat can draw,
+// llvmpipe's 2^27 where no context reports one. On this OSMesa context the limit is the GL's
+// own, and far above a million-face mesh.
+TEST(FlatMesh, triangleLimitIsHalfTheTextureBuffer) {
+  EXPECT_EQ(flat_triangle_limit(1ll << 27), std::size_t(1) << 26);
+  EXPECT_EQ(flat_triangle_limit(65536), 32768u);
+  EXPECT_EQ(flat_triangle_limit(0), std::size_t(1) << 26);
+  OffscreenContext context(8, 8);
+  GLint texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+  EXPECT_GE(texels, 65536) << "below the GL 3.2 minimum";
+  EXPECT_GE(flat_triangle_limit(texels), std::size_t(2000000));
 }
