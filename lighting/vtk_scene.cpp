@@ -23,6 +23,8 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
 #include <vtkOpenGLShaderProperty.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -355,8 +357,9 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     std::size_t triangles = 0;
     for (std::size_t face = 0; face < table.face_count(); ++face)
       triangles += table.face_start[face + 1] - table.face_start[face] - 2;
-    GLint max_texels = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+    int max_texels = 0;  // asked through VTK's GL state: this library links no GL of its own
+    if (auto* w = vtkOpenGLRenderWindow::SafeDownCast(impl_->renderer->GetRenderWindow()))
+      if (w->GetState()) w->GetState()->vtkglGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
     if (triangles > flat_triangle_limit(max_texels))
       throw InputError(lm.path, "",
                        "has " + std::to_string(triangles) + " triangles, more than the " +
