@@ -986,3 +986,43 @@ TEST(PhongScale, interpolatedNormalAtATinyScale) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], 173, 1) << "channel " << k;
   }
 }
+
+// A given clipping range is the one drawn with: the plane z = 0 seen from z = 5 is clipped by
+// [6, 10] (all background) and kept by [4, 10]. And the fitted range is fitted after zoom and
+// azimuth: a framed plane zoomed 3x or turned 60 degrees is still drawn whole.
+TEST(ClippingImage, theGivenRangeIsUsedAndTheFittedOneComesLast) {
+  const std::string lit = R"("global_ambient": [1, 1, 1, 1], "lights": [],
+      "material": {"ambient": [1, 1, 1, 1]})";
+  auto with_range = [&](const char* range) {
+    return scene_json(std::string(R"({"size": [64, 48], )") + lit + R"(,
+        "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+                   "clipping_range": )" + range + "}}");
+  };
+  const LoadedMesh p = plane(4);
+  EXPECT_EQ(covered(render(p, with_range("[6, 10]")).image), 0u);
+  EXPECT_GT(covered(render(p, with_range("[4, 10]")).image), 200u);
+  const std::size_t framed =
+      covered(render(p, scene_json(R"({"size": [64, 48], )" + lit + "}")).image);
+  EXPECT_GT(framed, 200u);
+  for (const char* cam : {R"("zoom": 3)", R"("azimuth": 60)", R"("elevation": -60, "zoom": 2)"}) {
+    SCOPED_TRACE(cam);
+    const Scene s = scene_json(R"({"size": [64, 48], )" + lit + R"(, "camera": {)" + cam + "}}");
+    const Render r = render(p, s);
+    // Whole: every pixel the contract's camera puts on the plane (away from its edge) is lit.
+    const contract::Camera c = contract::camera(s, mesh_points(p));
+    const glm::dmat4 view = contract::view(c);
+    const double t = std::tan(glm::radians(c.angle) / 2), aspect = 64.0 / 48;
+    int inside = 0, missing = 0;
+    for (double x = -0.9; x <= 0.9; x += 0.1)
+      for (double y = -0.9; y <= 0.9; y += 0.1) {
+        const glm::dvec3 e(view * glm::dvec4(x, y, 0, 1));
+        const int px = int(std::floor((e.x / -e.z / t / aspect + 1) * 32));
+        const int py = int(std::floor((e.y / -e.z / t + 1) * 24));
+        if (px < 1 || px > 62 || py < 1 || py > 46) continue;
+        ++inside;
+        missing += r.image.at(px, py) == glm::ivec3(0);
+      }
+    EXPECT_GT(inside, 20);
+    EXPECT_EQ(missing, 0) << "of " << inside << " points of the plane in view";
+  }
+}
