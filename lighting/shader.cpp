@@ -113,7 +113,7 @@ std::string declarations(const ShaderPlan& plan) {
   if (n > 0)
     o << "uniform vec3 meshlitLightPosition" << arr
       << ";  // eye coords: a point, or the unit direction to it\n";
-  if (attenuated) o << "uniform vec3 meshlitLightAttenuation" << arr << ";\n";
+  if (attenuated) o << "uniform vec4 meshlitLightAttenuation" << arr << ";  // a, b, c, floor\n";
   if (spot)
     o << "uniform vec3 meshlitSpotDirection" << arr << ";\nuniform float meshlitSpotCosCutoff"
       << arr << ";\nuniform float meshlitSpotExponent" << arr << ";\n";

@@ -121,6 +121,12 @@ void set3(vtkShaderProgram* p, const char* name, const std::vector<glm::dvec3>& 
   if (!v.empty())
     p->SetUniform3fv(name, int(v.size()), reinterpret_cast<const float(*)[3]>(a.data()));
 }
+void set4(vtkShaderProgram* p, const char* name, const std::vector<glm::dvec4>& v) {
+  std::vector<float> a;
+  for (const glm::dvec4& x : v) a.insert(a.end(), {f(x.x), f(x.y), f(x.z), f(x.w)});
+  if (!v.empty())
+    p->SetUniform4fv(name, int(v.size()), reinterpret_cast<const float(*)[4]>(a.data()));
+}
 void set1(vtkShaderProgram* p, const char* name, const std::vector<double>& v) {
   std::vector<float> a(v.begin(), v.end());
   if (!v.empty()) p->SetUniform1fv(name, int(v.size()), a.data());
@@ -191,16 +197,20 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   cam->GetViewUp(&up.x);
   const glm::dmat4 view = view_matrix(pos, focal, up);
   const std::vector<EyeLight> lights = eye_lights(scene.lights, view, model);
-  std::vector<glm::dvec3> position, attenuation, spot_dir;
+  std::vector<glm::dvec3> position, spot_dir;
+  std::vector<glm::dvec4> attenuation;
   std::vector<double> spot_cos, spot_exp, scale;
   for (const EyeLight& l : lights) {
     position.push_back(l.at_infinity ? l.direction : l.position);
-    // 1/(a + b·d + c·d²) times the colours is the same with all of them divided by s: with s
-    // the largest coefficient (when above 1) the coefficients fit in float, and the products
-    // keep their ratio to them (attenuation [1e35, 0, 0] with a light of 1e34 gives 0.1).
+    // 1/(a + b·d + c·d²) times the colours is the same with all of them, and the 1e-20 floor,
+    // divided by s. s is 1 unless a coefficient is past 1e30, so that the GPU works with the
+    // contract's own numbers wherever float holds them; beyond, s brings the largest to 1e30
+    // (attenuation [1e35, 0, 0] with a light of 1e34 gives 0.1) and the floor with it, kept
+    // above float's smallest normal.
     const glm::dvec3& k = l.attenuation;
-    scale.push_back(l.at_infinity ? 1.0 : std::max({1.0, k.x, k.y, k.z}));
-    attenuation.push_back(k / scale.back());
+    const double largest = std::max({k.x, k.y, k.z});
+    scale.push_back(l.at_infinity || largest <= 1e30 ? 1.0 : largest / 1e30);
+    attenuation.push_back(glm::dvec4(k / scale.back(), std::max(1e-20 / scale.back(), 1e-37)));
     spot_dir.push_back(l.spot_direction);
     // A light without a spot, in a shader that evaluates every spot anyway: always inside.
     spot_cos.push_back(l.spot ? l.spot_cos_cutoff : -2.0);
@@ -209,7 +219,7 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     spot_exp.push_back(l.spot ? std::min(l.spot_exponent, 1e30) : 0.0);
   }
   set3(p, "meshlitLightPosition", position);
-  set3(p, "meshlitLightAttenuation", attenuation);
+  set4(p, "meshlitLightAttenuation", attenuation);
   set3(p, "meshlitSpotDirection", spot_dir);
   set1(p, "meshlitSpotCosCutoff", spot_cos);
   set1(p, "meshlitSpotExponent", spot_exp);

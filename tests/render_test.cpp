@@ -1026,3 +1026,38 @@ TEST(ClippingImage, theGivenRangeIsUsedAndTheFittedOneComesLast) {
     EXPECT_EQ(missing, 0) << "of " << inside << " points of the plane in view";
   }
 }
+
+// Attenuation coefficients past float's range, and the contract's saturation where a = 0 at
+// d = 0, on the GPU as in the CPU reference: a point light on the plane's centre vertex, lit by
+// vertex (Gouraud), the GPU's colours against --lighting cpu's (model.cpp) vertex colours.
+TEST(BeyondFloat, attenuationAtTheLightAgreesWithTheCpuReference) {
+  const LoadedMesh p = plane(16);  // a vertex at the origin
+  for (const char* att : {"[1, 0, 1e39]", "[0, 0, 1e20]", "[0, 0, 1e39]",
+                          "[0, 1e31, 0]", "[0, 0, 1]"}) {
+    SCOPED_TRACE(att);
+    Scene s = with(std::string(R"("shading": "gouraud", "global_ambient": [0, 0, 0, 1],
+        "lights": [{"position": [0, 0, 0, 1], "diffuse": [0.8, 0.8, 0.8, 1], "attenuation": )") +
+                   att + R"(}], "material": {"ambient": [0, 0, 0, 1], "diffuse": [1, 1, 1, 1]})");
+    auto run = [&](bool cpu) {
+      OffscreenContext context(s.width, s.height);
+      vtkGenericOpenGLRenderWindow* window = context.window();
+      window->SetMultiSamples(0);
+      SceneView view;
+      window->AddRenderer(view.renderer());
+      view.set_cpu_lighting(cpu);
+      const Material m = resolve(Material{}, s.material);
+      view.set_mesh(p, s);
+      view.set_scene(s, m, m, true);
+      window->Render();
+      return read_rgb(window);
+    };
+    const auto cpu = run(true), gpu = run(false);
+    int worst = 0, lit = 0;
+    for (std::size_t i = 0; i < cpu.size(); ++i) {
+      worst = std::max(worst, std::abs(int(cpu[i]) - int(gpu[i])));
+      lit += cpu[i] > 0;
+    }
+    EXPECT_GT(lit, 0) << "the light reaches no pixel";
+    EXPECT_LE(worst, 2) << "largest channel difference, GPU against the CPU reference";
+  }
+}
