@@ -34,7 +34,7 @@ void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_nor
     const Vec3d& first = table.points[table.corner_vertex[b]];
     Vec3d sum(0);  // relative to the first vertex: exact for a face far from the origin
     for (std::uint32_t c = b; c < e; ++c) sum += table.points[table.corner_vertex[c]] - first;
-    const Vec3d d = (first + sum / double(e - b)) - first;
+    const Vec3d d = sum / double(e - b);  // not (first + mean) - first: that rounds at |first|
     const Vec3d& n = face_normals[face];
     const float value[8] = {float(n[0]), float(n[1]), float(n[2]), 0.f,
                             float(d[0]), float(d[1]), float(d[2]), 0.f};
