@@ -25,6 +25,8 @@
 
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPointData.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtk_glew.h>
 
@@ -35,6 +37,7 @@
 #include "lighting/scene_json.hpp"
 #include "lighting/face_values_mapper.hpp"
 #include "lighting/vtk_scene.hpp"
+#include "meshio/normals.hpp"
 #include "meshio/read.hpp"
 
 using namespace meshlit;
@@ -287,4 +290,22 @@ TEST(FlatMesh, triangleLimitIsHalfTheTextureBuffer) {
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
   EXPECT_GE(texels, 65536) << "below the GL 3.2 minimum";
   EXPECT_GE(flat_triangle_limit(texels), std::size_t(2000000));
+}
+
+// The centroid offset is taken relative to the face's first vertex, so a face 1e15 from the
+// origin keeps it to float's precision: (1/3, 1/3, 0) for this triangle, where adding it to the
+// first vertex and subtracting again would round it to a multiple of 0.125.
+TEST(FlatMesh, centroidOffsetKeepsItsPrecisionFarFromTheOrigin) {
+  const LoadedMesh m = mesh_from_polygons({{1e15, 0, 0}, {1e15 + 1, 0, 0}, {1e15, 1, 0}},
+                                          {{0, 1, 2}}, "far");
+  const FaceTable t = face_table(m);
+  std::vector<Vec3d> normals;
+  compute_face_normals<double>(t, FaceNormalMethod::newell, normals);
+  vtkNew<vtkFloatArray> values;
+  fill_face_values(t, normals, values);
+  ASSERT_EQ(values->GetNumberOfTuples(), 1);
+  EXPECT_EQ(values->GetValue(2), 1.f);  // the normal, +z
+  EXPECT_EQ(values->GetValue(4), float(1.0 / 3));
+  EXPECT_EQ(values->GetValue(5), float(1.0 / 3));
+  EXPECT_EQ(values->GetValue(6), 0.f);
 }
