@@ -50,6 +50,11 @@ std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWin
   picker->GetPCoords(pc);
   const double w[3] = {1 - pc[0] - pc[1], pc[0], pc[1]};
   glm::dvec3 n(0);
+  glm::dvec3 a, b, c;
+  pd->GetPoint(cell->GetPointId(0), &a.x);
+  pd->GetPoint(cell->GetPointId(1), &b.x);
+  pd->GetPoint(cell->GetPointId(2), &c.x);
+  glm::dvec3 lit = p.eye;  // where the mode evaluates the light, in eye coordinates
   if (vtkDataArray* point_normals = pd->GetPointData()->GetNormals()) {
     for (int k = 0; k < 3 && k < cell->GetNumberOfPoints(); ++k) {
       glm::dvec3 nk;
@@ -57,16 +62,19 @@ std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWin
       n += w[k] * nk;
     }
   } else if (vtkDataArray* face = pd->GetCellData()->GetArray(kFaceValuesArray)) {
-    for (int k = 0; k < 3; ++k) n[k] = face->GetComponent(picker->GetCellId(), k);  // flat
+    // Flat: the face's normal, and its centroid, the first vertex (every fan triangle's first
+    // point) plus the offset the face values hold.
+    glm::dvec3 offset;
+    for (int k = 0; k < 3; ++k) {
+      n[k] = face->GetComponent(picker->GetCellId(), k);
+      offset[k] = face->GetComponent(picker->GetCellId(), 4 + k);
+    }
+    lit = glm::dvec3(mv * glm::dvec4(a + offset, 1));
   }
   const glm::dmat3 nm = normal_matrix(mv);
   p.normal_eye = safe_normalize(nm * n);
   // Facing, as the contract has it: screen winding, swapped when det M < 0. The two cancel for
   // the model-space winding normal taken through the inverse transpose, so that decides.
-  glm::dvec3 a, b, c;
-  pd->GetPoint(cell->GetPointId(0), &a.x);
-  pd->GetPoint(cell->GetPointId(1), &b.x);
-  pd->GetPoint(cell->GetPointId(2), &c.x);
   const bool front_facing = glm::dot(nm * glm::cross(b - a, c - a), -p.eye) > 0;
   p.model = glm::dvec3(glm::inverse(view.model()) * glm::dvec4(p.world, 1));
   p.mesh_face = view.face_of_triangle(picker->GetCellId());
@@ -86,7 +94,7 @@ std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWin
   }
   const Scene& s = view.scene();
   p.back = s.two_sided && !front_facing;
-  p.shade = shade(p.eye, p.back ? -p.normal_eye : p.normal_eye, p.back ? view.back() : view.front(),
+  p.shade = shade(lit, p.back ? -p.normal_eye : p.normal_eye, p.back ? view.back() : view.front(),
                   s.global_ambient, eye_lights(s.lights, v, view.model()), s.specular);
   if (unsigned char* px = window->GetPixelData(x, y, x, y, 1)) {
     p.screen = glm::ivec3(px[0], px[1], px[2]);

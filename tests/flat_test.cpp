@@ -309,3 +309,31 @@ TEST(FlatMesh, centroidOffsetKeepsItsPrecisionFarFromTheOrigin) {
   EXPECT_EQ(values->GetValue(5), float(1.0 / 3));
   EXPECT_EQ(values->GetValue(6), 0.f);
 }
+
+// The app's probe shows the reference where the mode lights: in flat shading the face's
+// centroid, so at every probed pixel of the hexagon its colour is the pixel's (the point light
+// close by, so that the picked point itself would be lit differently).
+TEST(FlatProbe, theReferenceIsTheFacesColourAtEveryPixel) {
+  const Scene s = scene_of(R"("lights": [{"position": [0.6, 0.4, 0.8, 1]}])");
+  const LoadedMesh mesh = mesh_from_polygons(hexagon(), {{0, 1, 2, 3, 4, 5}}, "hexagon");
+  OffscreenContext context(s.width, s.height);
+  vtkGenericOpenGLRenderWindow* window = context.window();
+  window->SetMultiSamples(0);
+  SceneView view;
+  window->AddRenderer(view.renderer());
+  const Material front = resolve(Material{}, s.material);
+  view.set_mesh(mesh, s);
+  view.set_scene(s, front, resolve(front, s.back_material), true);
+  window->Render();
+  int probed = 0, worst = 0;
+  for (int y = 20; y < 100; y += 10)
+    for (int x = 30; x < 130; x += 10) {
+      const std::optional<Probe> p = probe(view, mesh, window, x, y);
+      if (!p) continue;
+      ++probed;
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(int(std::lround(p->shade.colour[k] * 255)) - p->screen[k]));
+    }
+  EXPECT_GT(probed, 20);
+  EXPECT_LE(worst, 2) << "the probe's reference against the pixel, largest channel difference";
+}
