@@ -35,6 +35,18 @@ SidePlan plan_side(const Scene& s, const Material& m, bool specialize) {
   return p;
 }
 
+// Whether a light's terms read its direction l: n.l, the highlight and the spot's cone do;
+// its ambient term alone does not.
+bool needs_direction(const LightPlan& l) {
+  return l.diffuse || l.specular || l.spot;
+}
+
+// Whether they read the lit point (and through a point light's fallback, the normal): a point
+// light's direction or distance.
+bool needs_point(const LightPlan& l) {
+  return l.point && (needs_direction(l) || l.attenuated);
+}
+
 // "Front" or "Back": the material uniforms' infix.
 std::string shade_function(const ShaderPlan& plan, const SidePlan& side, const std::string& name) {
   std::ostringstream o;
@@ -49,10 +61,11 @@ std::string shade_function(const ShaderPlan& plan, const SidePlan& side, const s
     const std::string k = "[" + std::to_string(i) + "]";
     o << "  {  // light " << i << (l.point ? ": point" : ": at infinity")
       << (l.attenuated ? ", attenuated" : "") << (l.spot ? ", spot" : "") << "\n";
-    if (l.point) {
+    // An ambient-only light needs no direction, nor its distance unless it is attenuated.
+    if (l.point && (needs_direction(l) || l.attenuated)) {
       o << "    vec4 ld = meshlitPointLight(meshlitLightPosition" << k << ", P, n);\n";
-      o << "    vec3 l = ld.xyz;\n";
-    } else {
+      if (needs_direction(l)) o << "    vec3 l = ld.xyz;\n";
+    } else if (needs_direction(l)) {
       o << "    vec3 l = meshlitLightPosition" << k << ";\n";
     }
     std::string factor;
@@ -103,7 +116,8 @@ std::string declarations(const ShaderPlan& plan) {
   for (const SidePlan* side : {&plan.front, &plan.back}) {
     if (side == &plan.back && !plan.two_sided) continue;
     for (const LightPlan& l : side->lights) {
-      point = point || l.point;
+      if (!l.ambient && !l.diffuse && !l.specular) continue;  // no term: nothing of it is used
+      point = point || needs_point(l);
       attenuated = attenuated || l.attenuated;
       spot = spot || l.spot;
       specular = specular || l.specular;
@@ -147,7 +161,7 @@ std::string side_colour(const ShaderPlan& plan, const std::string& name, const s
 bool uses_position(const SidePlan& side) {
   if (side.any_specular()) return true;
   for (const LightPlan& l : side.lights)
-    if (l.point && (l.ambient || l.diffuse || l.specular)) return true;
+    if ((l.ambient || l.diffuse || l.specular) && needs_point(l)) return true;
   return false;
 }
 
@@ -155,7 +169,7 @@ bool uses_position(const SidePlan& side) {
 // fallback direction; emissive, global and directional ambient terms do not.
 bool uses_normal(const SidePlan& side) {
   for (const LightPlan& l : side.lights)
-    if (l.diffuse || l.specular || (l.point && l.ambient)) return true;
+    if (l.diffuse || l.specular || (l.ambient && needs_point(l))) return true;
   return false;
 }
 

@@ -337,3 +337,24 @@ TEST(FlatProbe, theReferenceIsTheFacesColourAtEveryPixel) {
   EXPECT_GT(probed, 20);
   EXPECT_LE(worst, 2) << "the probe's reference against the pixel, largest channel difference";
 }
+
+// A point light that adds only ambient light (no diffuse or specular colour, not attenuated,
+// no spot) needs neither its direction nor the lit point: flat fetches no face values and the
+// shader holds no point-light code; attenuated, it needs the distance, and so the centroid.
+TEST(FlatShader, anAmbientOnlyPointLightNeedsNoPointOrNormal) {
+  const char* ambient_only = R"("lights": [{"position": [0.6, 0.4, 1.0, 1],
+      "ambient": [0.5, 0.5, 0.5, 1], "diffuse": [0, 0, 0, 1], "specular": [0, 0, 0, 1]}])";
+  const Program p = program_for(scene_of(ambient_only));
+  for (const char* absent : {"meshlitPointLight(", "meshlitFaceCentroidOffset(gl_PrimitiveIDIn)",
+                             "meshlitFaceNormal(gl_PrimitiveIDIn)", "float nl"})
+    EXPECT_FALSE(contains(p.vs + p.gs + p.fs, absent)) << absent;
+  EXPECT_FALSE(active(p, "meshlitFaceValues"));
+  EXPECT_TRUE(active(p, "meshlitFrontLightAmbient"));
+  const Program q = program_for(scene_of(R"("lights": [{"position": [0.6, 0.4, 1.0, 1],
+      "ambient": [0.5, 0.5, 0.5, 1], "diffuse": [0, 0, 0, 1], "specular": [0, 0, 0, 1],
+      "attenuation": [1, 0.5, 0]}])"));
+  EXPECT_TRUE(contains(q.gs, "meshlitPointLight("));
+  EXPECT_TRUE(contains(q.gs, "meshlitFaceCentroidOffset(gl_PrimitiveIDIn)"));
+  // And the colour is still the ambient term: 0.5 x material ambient 0.2 + global 0.2 x 0.2.
+  expect_one_colour(render_hexagon(scene_of(ambient_only)));
+}
