@@ -178,11 +178,19 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   Overlays overlays(view.renderer());
   if (overlays_need_mesh) overlays.set_mesh(mesh);
   overlays.update(view, o.overlay_flags);
+  // A mesh whose vertices all coincide has only zero-area faces: nothing is rasterized, VTK
+  // then builds no program, and the image is the background, as for a mesh out of view.
+  bool one_point = true;
+  {
+    const Vec3d* pts = mesh.mesh.points();
+    for (std::size_t i = 1; i < mesh.mesh.n_vertices() && one_point; ++i)
+      one_point = pts[i] == pts[0];
+  }
   if (!overlays_need_mesh) loaded.reset();
   t = Clock::now();
   window->Render();
   const double first_ms = ms_since(t);
-  if (o.lighting == "shader" && view.stats().program_builds == 0)
+  if (o.lighting == "shader" && view.stats().program_builds == 0 && !one_point)
     throw RenderError("the shader program was never built");
   double frame_ms = 0;
   if (o.stats) {

@@ -87,6 +87,9 @@ add_test(NAME shot_everyShadingAndCpu COMMAND sh -c "for m in flat gouraud phong
 # A mesh on the command line wins over the scene's `mesh`: the scene's (missing) mesh is never
 # read, and the image is that of the same scene without a mesh of its own.
 add_test(NAME shot_commandLineMeshWinsOverTheScenes COMMAND sh -c "printf '{\"mesh\": \"nowhere.obj\", \"size\": [64, 48]}' > ${out}/named.json && printf '{\"size\": [64, 48]}' > ${out}/unnamed.json && env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --scene ${out}/named.json -o ${out}/named.png && env -u DISPLAY ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --scene ${out}/unnamed.json -o ${out}/unnamed.png && cmp ${out}/named.png ${out}/unnamed.png && ${expect} 3 nowhere.obj env -u DISPLAY ${shot} --scene ${out}/named.json -o ${out}/x.png")
+# A mesh whose vertices all coincide draws nothing (zero-area faces only): the background, exit 0
+# (VTK builds no program for it, which is not a failed build).
+add_test(NAME shot_aMeshAtOnePointRendersTheBackground COMMAND sh -c "printf 'v 1 2 3\\nv 1 2 3\\nv 1 2 3\\nf 1 2 3\\n' > ${out}/one_point.obj && ${expect} 0 '' env -u DISPLAY ${shot} ${out}/one_point.obj --size 64x48 -o ${out}/one_point.png")
 add_test(NAME shot_tooManySamples COMMAND ${expect} 2 "--samples" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --samples 8 -o ${out}/x.png)
 add_test(NAME shot_noMesh COMMAND ${expect} 2 "no mesh" ${shot} -o ${out}/x.png)
 add_test(NAME shot_badSize COMMAND ${expect} 2 "--size" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --size 10by10 -o ${out}/x.png)
