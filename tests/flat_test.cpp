@@ -316,19 +316,11 @@ TEST(FlatMesh, centroidOffsetKeepsItsPrecisionFarFromTheOrigin) {
 TEST(FlatProbe, theReferenceIsTheFacesColourAtEveryPixel) {
   const Scene s = scene_of(R"("lights": [{"position": [0.6, 0.4, 0.8, 1]}])");
   const LoadedMesh mesh = mesh_from_polygons(hexagon(), {{0, 1, 2, 3, 4, 5}}, "hexagon");
-  OffscreenContext context(s.width, s.height);
-  vtkGenericOpenGLRenderWindow* window = context.window();
-  window->SetMultiSamples(0);
-  SceneView view;
-  window->AddRenderer(view.renderer());
-  const Material front = resolve(Material{}, s.material);
-  view.set_mesh(mesh, s);
-  view.set_scene(s, front, resolve(front, s.back_material), true);
-  window->Render();
+  test::OffscreenScene drawn(mesh, s);
   int probed = 0, worst = 0;
   for (int y = 20; y < 100; y += 10)
     for (int x = 30; x < 130; x += 10) {
-      const std::optional<Probe> p = probe(view, mesh, window, x, y);
+      const std::optional<Probe> p = probe(drawn.view, mesh, drawn.window(), x, y);
       if (!p) continue;
       ++probed;
       for (int k = 0; k < 3; ++k)

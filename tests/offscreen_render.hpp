@@ -24,18 +24,30 @@ struct Rendered {
   int program_builds = 0;
 };
 
-inline Rendered render_offscreen(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s) {
-  meshlit::OffscreenContext context(s.width, s.height);
-  vtkGenericOpenGLRenderWindow* window = context.window();
-  window->SetMultiSamples(0);
+// A scene drawn once and kept, for checks that go on to probe, read back or write the window.
+// `cpu`: the CPU reference's vertex colours (SceneView::set_cpu_lighting) instead of shaders.
+struct OffscreenScene {
+  meshlit::OffscreenContext context;
   meshlit::SceneView view;
-  window->AddRenderer(view.renderer());
-  const meshlit::Material front = meshlit::resolve(meshlit::Material{}, s.material),
-                          back = meshlit::resolve(front, s.back_material);
-  view.set_mesh(mesh, s);
-  view.set_scene(s, front, back, true);
-  window->Render();
-  return {meshlit::read_rgb(window), view.stats().program_builds};
+  OffscreenScene(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s, bool cpu = false)
+      : context(s.width, s.height) {
+    vtkGenericOpenGLRenderWindow* w = window();
+    w->SetMultiSamples(0);
+    w->AddRenderer(view.renderer());
+    view.set_cpu_lighting(cpu);
+    const meshlit::Material front = meshlit::resolve(meshlit::Material{}, s.material),
+                            back = meshlit::resolve(front, s.back_material);
+    view.set_mesh(mesh, s);
+    view.set_scene(s, front, back, true);
+    w->Render();
+  }
+  vtkGenericOpenGLRenderWindow* window() { return context.window(); }
+  std::vector<unsigned char> rgb() { return meshlit::read_rgb(window()); }
+};
+
+inline Rendered render_offscreen(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s) {
+  OffscreenScene drawn(mesh, s);
+  return {drawn.rgb(), drawn.view.stats().program_builds};
 }
 
 // 8-bit RGB rows from the bottom, as a PNG (for the images a failing check leaves behind).

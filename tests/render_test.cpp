@@ -441,18 +441,9 @@ TEST(CpuLighting, agreesWithShaderGouraudAndOnlyItUploadsColours) {
   s.width = 200;
   s.height = 150;
   auto run = [&](bool cpu, bool& uploads) {
-    OffscreenContext context(s.width, s.height);
-    vtkGenericOpenGLRenderWindow* window = context.window();
-    window->SetMultiSamples(0);
-    SceneView view;
-    window->AddRenderer(view.renderer());
-    view.set_cpu_lighting(cpu);
-    const Material m = resolve(Material{}, s.material);
-    view.set_mesh(torus, s);
-    view.set_scene(s, m, m, true);
-    window->Render();
-    uploads = view.uploads_vertex_colours();
-    return read_rgb(window);
+    test::OffscreenScene drawn(torus, s, cpu);
+    uploads = drawn.view.uploads_vertex_colours();
+    return drawn.rgb();
   };
   bool up_cpu = false, up_shader = true;
   const auto cpu = run(true, up_cpu), gpu = run(false, up_shader);
@@ -784,18 +775,10 @@ TEST(PngOutput, aWrittenRenderReadsBackAsTheWindowsPixels) {
       "transform": [{"translate": [0.7, 0.4, 0]}])");
   ExactSurface e = make_surface({Surface::sphere, 2, false, 1});
   const LoadedMesh sphere = as_loaded(std::move(e.mesh), "sphere");
-  OffscreenContext context(s.width, s.height);
-  vtkGenericOpenGLRenderWindow* window = context.window();
-  window->SetMultiSamples(0);
-  SceneView view;
-  window->AddRenderer(view.renderer());
-  const Material front = resolve(Material{}, s.material);
-  view.set_mesh(sphere, s);
-  view.set_scene(s, front, resolve(front, s.back_material), true);
-  window->Render();
-  const std::vector<unsigned char> held = read_rgb(window);
+  test::OffscreenScene drawn(sphere, s);
+  const std::vector<unsigned char> held = drawn.rgb();
   const std::string path = ::testing::TempDir() + "pngOutput.png";
-  write_image(window, path);
+  write_image(drawn.window(), path);
   vtkNew<vtkPNGReader> reader;
   ASSERT_TRUE(reader->CanReadFile(path.c_str()));
   reader->SetFileName(path.c_str());
@@ -1038,20 +1021,8 @@ TEST(BeyondFloat, attenuationAtTheLightAgreesWithTheCpuReference) {
     Scene s = with(std::string(R"("shading": "gouraud", "global_ambient": [0, 0, 0, 1],
         "lights": [{"position": [0, 0, 0, 1], "diffuse": [0.8, 0.8, 0.8, 1], "attenuation": )") +
                    att + R"(}], "material": {"ambient": [0, 0, 0, 1], "diffuse": [1, 1, 1, 1]})");
-    auto run = [&](bool cpu) {
-      OffscreenContext context(s.width, s.height);
-      vtkGenericOpenGLRenderWindow* window = context.window();
-      window->SetMultiSamples(0);
-      SceneView view;
-      window->AddRenderer(view.renderer());
-      view.set_cpu_lighting(cpu);
-      const Material m = resolve(Material{}, s.material);
-      view.set_mesh(p, s);
-      view.set_scene(s, m, m, true);
-      window->Render();
-      return read_rgb(window);
-    };
-    const auto cpu = run(true), gpu = run(false);
+    const auto cpu = test::OffscreenScene(p, s, true).rgb(),
+               gpu = test::OffscreenScene(p, s).rgb();
     int worst = 0, lit = 0;
     for (std::size_t i = 0; i < cpu.size(); ++i) {
       worst = std::max(worst, std::abs(int(cpu[i]) - int(gpu[i])));
