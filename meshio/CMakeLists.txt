@@ -3,6 +3,7 @@
 add_library(meshlit_meshio
   atomic_file.cpp
   builder.cpp
+  bulk_build.cpp
   diagnostics.cpp
   errors.cpp
   generators.cpp

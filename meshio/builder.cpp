@@ -7,6 +7,8 @@
 
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include "meshio/bulk_build.hpp"
+
 namespace meshlit {
 
 namespace detail {
@@ -71,11 +73,16 @@ void MeshBuilder::bad_index(long long index, const Place& place) const {
 }
 
 void MeshBuilder::note(const std::string& message) {
-  LoadReport& r = out_.report;
-  if (r.messages.size() < LoadReport::kMaxMessages)
-    r.messages.push_back(message);
+  note_at(out_.report.faces_in_file, message);
+}
+
+void MeshBuilder::note_at(std::size_t file_face, std::string message) {
+  // Kept in the file's order until finish() merges in what connecting the faces says; the
+  // first kMaxMessages are all that can be shown, the rest only counted.
+  if (notes_.size() < LoadReport::kMaxMessages)
+    notes_.push_back({file_face, std::move(message)});
   else
-    ++r.messages_suppressed;
+    ++notes_not_kept_;
 }
 
 void MeshBuilder::new_pass() {
@@ -116,9 +123,7 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
   const std::size_t file_face = r.faces_in_file++;
   record_line(out_.face_line, place.line, reserved_faces_);  // a face dropped below keeps it
   // Only formatted when something is reported (this runs once per face).
-  auto where = [&] {
-    return (place.line ? place.str() + ": " : std::string()) + "face " + std::to_string(file_face);
-  };
+  auto where = [&] { return this->where(file_face, place.line); };
   for (std::size_t i = 0; i < n; ++i)
     if (indices[i] >= out_.file_vertex_count) bad_index(indices[i], place);
 
@@ -137,27 +142,61 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
   const bool repeats_removed = idx_.size() != n;
   if (idx_.size() < 3) {
     ++r.faces_dropped;
-    note(where() + " dropped: fewer than 3 distinct vertices");
+    note_at(file_face, where() + " dropped: fewer than 3 distinct vertices");
     return;
   }
   // With consecutive repeats gone (cyclically too), a triangle's three vertices are distinct:
   // each pair is adjacent. Only longer faces need the search.
   if (const long long twice = idx_.size() > 3 ? first_repeated_vertex() : -1; twice >= 0) {
     ++r.faces_dropped;
-    note(where() + " dropped: vertex " + std::to_string(twice + index_base_) + " appears twice");
+    note_at(file_face,
+            where() + " dropped: vertex " + std::to_string(twice + index_base_) + " appears twice");
     return;
   }
   if (repeats_removed) {
     ++r.faces_with_repeats_fixed;
-    note(where() + ": repeated vertex removed, " + std::to_string(n) + " -> " +
-         std::to_string(idx_.size()) + " vertices");
+    note_at(file_face, where() + ": repeated vertex removed, " + std::to_string(n) + " -> " +
+                           std::to_string(idx_.size()) + " vertices");
   }
 
-  handles_.resize(idx_.size());
-  for (std::size_t i = 0; i < idx_.size(); ++i) handles_[i] = Mesh::VertexHandle(int(idx_[i]));
+  // The face joins the mesh in finish(), with all the others at once (connect()).
+  out_.file_face.push_back(static_cast<std::uint32_t>(file_face));
+  out_.corner_vertex.insert(out_.corner_vertex.end(), idx_.begin(), idx_.end());
+  out_.face_start.push_back(static_cast<std::uint32_t>(out_.corner_vertex.size()));
+  bool normals_usable = normals && all_corners_have_normals_;
+  for (const Vec3d& n : nrm_)
+    if (normals_usable && !(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]))) {
+      normals_usable = false;
+      note_at(file_face, where() + ": a stored normal is not finite; the file's normals are ignored");
+    }
+  if (normals_usable)
+    out_.file_corner_normals.insert(out_.file_corner_normals.end(), nrm_.begin(), nrm_.end());
+  else
+    all_corners_have_normals_ = false;
+}
+
+std::string MeshBuilder::where(std::size_t file_face, std::size_t line) const {
+  return (line ? "line " + std::to_string(line) + ": " : std::string()) + "face " +
+         std::to_string(file_face);
+}
+
+void MeshBuilder::connect() {
   Mesh& m = out_.mesh;
-  Mesh::FaceHandle f = m.add_face(handles_.data(), handles_.size());
-  if (!f.is_valid()) {
+  std::vector<std::uint32_t>& corners = out_.corner_vertex;
+  if (build_connectivity(m, out_.face_start, corners)) return;
+
+  // Not clean: one face at a time, in the file's order, copying the vertices a face cannot
+  // share, and the record rewritten to name the copies.
+  const bool lines = out_.face_line.size() == out_.report.faces_in_file;
+  LoadReport& r = out_.report;
+  std::vector<std::pair<std::size_t, std::string>> split_notes;
+  std::size_t split_notes_not_kept = 0;
+  for (std::size_t k = 0; k + 1 < out_.face_start.size(); ++k) {
+    const std::uint32_t s = out_.face_start[k], e = out_.face_start[k + 1];
+    idx_.assign(corners.begin() + s, corners.begin() + e);
+    handles_.resize(idx_.size());
+    for (std::size_t i = 0; i < idx_.size(); ++i) handles_[i] = Mesh::VertexHandle(int(idx_[i]));
+    if (m.add_face(handles_.data(), handles_.size()).is_valid()) continue;
     // OpenMesh cannot hold this face on the shared vertices. Copy only the vertices that stop
     // it: one whose fan is already closed, and the start of an edge already used on this side
     // (a third face on an edge, or a flipped neighbour). If that is not enough, copy them all.
@@ -169,16 +208,20 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
       const Mesh::VertexHandle original{int(idx_[i])};
       if (handles_[i] != original) return;
       if (reuse) {
-        for (Mesh::VertexHandle c : copies_[idx_[i]])
-          if (m.is_boundary(c)) {
-            handles_[i] = c;
-            return;
-          }
+        // The first copy that still has room. A copy whose fan has closed never opens again
+        // (faces are only added), so the search starts past those met before: a vertex where
+        // 10^5 closed fans meet costs one step per face, not one per copy.
+        Copies& cs = copies_[idx_[i]];
+        while (cs.closed < cs.list.size() && !m.is_boundary(cs.list[cs.closed])) ++cs.closed;
+        if (cs.closed < cs.list.size()) {
+          handles_[i] = cs.list[cs.closed];
+          return;
+        }
       }
       const Vec3d p = m.point(original);  // a copy: add_vertex may move the point array
       handles_[i] = m.add_vertex(p);
       out_.file_vertex.push_back(idx_[i]);
-      copies_[idx_[i]].push_back(handles_[i]);
+      copies_[idx_[i]].list.push_back(handles_[i]);
       ++copies;
     };
     for (std::size_t i = 0; i < idx_.size(); ++i) {
@@ -189,8 +232,7 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
       const auto h = m.find_halfedge(handles_[i], handles_[(i + 1) % idx_.size()]);
       if (h.is_valid() && !m.is_boundary(h)) copy(i, true);
     }
-    f = m.add_face(handles_.data(), handles_.size());
-    if (!f.is_valid()) {
+    if (!m.add_face(handles_.data(), handles_.size()).is_valid()) {
       // Copies made just now are still isolated and can take the face; every other corner
       // gets a fresh copy too, so that all of them are isolated and add_face must succeed.
       for (std::size_t i = 0; i < idx_.size(); ++i) {
@@ -198,34 +240,59 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
         handles_[i] = Mesh::VertexHandle(int(idx_[i]));
         copy(i, false);
       }
-      f = m.add_face(handles_.data(), handles_.size());
+      m.add_face(handles_.data(), handles_.size());
     }
+    for (std::size_t i = 0; i < idx_.size(); ++i)
+      corners[s + i] = static_cast<std::uint32_t>(handles_[i].idx());
     ++r.faces_split_off;
     r.vertices_duplicated += copies;
+    if (split_notes.size() == LoadReport::kMaxMessages) {
+      ++split_notes_not_kept;
+      continue;
+    }
     std::string which;
     for (std::size_t i = 0; i < idx_.size(); ++i)
       if (std::size_t(handles_[i].idx()) >= out_.file_vertex_count)
         which += (which.empty() ? "" : ", ") + std::to_string(idx_[i] + index_base_);
-    note(where() + " would make a complex (non-manifold or flipped) edge or vertex: kept with " +
-         "its own copy of vertex " + which);
+    const std::size_t file_face = out_.file_face[k];
+    split_notes.push_back(
+        {file_face, where(file_face, lines ? out_.face_line[file_face] : 0) +
+                        " would make a complex (non-manifold or flipped) edge or vertex: kept " +
+                        "with its own copy of vertex " + which});
   }
-  out_.file_face.push_back(static_cast<std::uint32_t>(file_face));
-  for (const Mesh::VertexHandle v : handles_)
-    out_.corner_vertex.push_back(static_cast<std::uint32_t>(v.idx()));
-  out_.face_start.push_back(static_cast<std::uint32_t>(out_.corner_vertex.size()));
-  bool normals_usable = normals && all_corners_have_normals_;
-  for (const Vec3d& n : nrm_)
-    if (normals_usable && !(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]))) {
-      normals_usable = false;
-      note(where() + ": a stored normal is not finite; the file's normals are ignored");
-    }
-  if (normals_usable)
-    out_.file_corner_normals.insert(out_.file_corner_normals.end(), nrm_.begin(), nrm_.end());
-  else
-    all_corners_have_normals_ = false;
+  // Into the file's order: a face's own notes, and the reader's notes made before it, come
+  // before its split note.
+  std::vector<std::pair<std::size_t, std::string>> merged;
+  merged.reserve(notes_.size() + split_notes.size());
+  std::size_t i = 0, j = 0;
+  while (i < notes_.size() || j < split_notes.size())
+    if (j == split_notes.size() || (i < notes_.size() && notes_[i].first <= split_notes[j].first))
+      merged.push_back(std::move(notes_[i++]));
+    else
+      merged.push_back(std::move(split_notes[j++]));
+  notes_ = std::move(merged);
+  notes_not_kept_ += split_notes_not_kept;
 }
 
 void MeshBuilder::finish() {
+  if (out_.file_face.empty()) {
+    throw InputError(
+        path_, "",
+        out_.report.faces_in_file == 0
+            ? "no faces: the mesh is empty"
+            : "no usable face among the file's " + std::to_string(out_.report.faces_in_file));
+  }
+  connect();
+  LoadReport& r = out_.report;
+  for (auto& [face, message] : notes_) {
+    if (r.messages.size() < LoadReport::kMaxMessages)
+      r.messages.push_back(std::move(message));
+    else
+      ++r.messages_suppressed;
+  }
+  r.messages_suppressed += notes_not_kept_;
+  notes_.clear();
+  notes_not_kept_ = 0;
   // The contract (mesh.hpp): a line for every file face and vertex, or none at all.
   if (out_.face_line.size() != out_.report.faces_in_file ||
       out_.vertex_line.size() != out_.file_vertex_count) {
@@ -237,13 +304,6 @@ void MeshBuilder::finish() {
   if (!all_corners_have_normals_) {
     out_.file_corner_normals.clear();
     out_.file_corner_normals.shrink_to_fit();
-  }
-  if (out_.mesh.n_faces() == 0) {
-    throw InputError(
-        path_, "",
-        out_.report.faces_in_file == 0
-            ? "no faces: the mesh is empty"
-            : "no usable face among the file's " + std::to_string(out_.report.faces_in_file));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "meshio/errors.hpp"
@@ -38,13 +39,18 @@ class MeshBuilder {
   // A face index the parser found out of range (negative, or past the vertex count).
   [[noreturn]] void bad_index(long long index, const Place& place) const;
 
-  // Checks that faces were kept; drops file normals unless every corner had one.
+  // Checks that faces were kept, joins them into the mesh (add_face only records them: every
+  // face is added here, at once where the list is clean, bulk_build.hpp, else one by one with
+  // vertex copies where OpenMesh refuses a face), and drops file normals unless every corner
+  // had one. Copies therefore come after all the file's vertices, whatever order a parser
+  // adds vertices and faces in.
   void finish();
 
   std::size_t vertex_count() const { return out_.mesh.n_vertices(); }
   // How the file counts vertices (OBJ from 1), for the vertex numbers in messages.
   void set_index_base(int base) { index_base_ = base; }
   const std::string& path() const { return path_; }
+  // A note for the report, in the file's order: after the faces added so far.
   void note(const std::string& message);
   LoadReport& report() { return out_.report; }
   LoadedMesh& loaded() { return out_; }
@@ -57,9 +63,18 @@ class MeshBuilder {
   std::vector<std::uint32_t> idx_;
   std::vector<Vec3d> nrm_;
   std::vector<Mesh::VertexHandle> handles_;
-  std::unordered_map<std::uint32_t, std::vector<Mesh::VertexHandle>> copies_;  // by file index
+  struct Copies {
+    std::vector<Mesh::VertexHandle> list;  // in the order they were made
+    std::size_t closed = 0;                // list[0 .. closed) have closed fans
+  };
+  std::unordered_map<std::uint32_t, Copies> copies_;  // by file index
   // The file vertex idx_ names twice that comes first in idx_'s order, or -1; linear.
   long long first_repeated_vertex();
+  void note_at(std::size_t file_face, std::string message);
+  std::string where(std::size_t file_face, std::size_t line) const;
+  void connect();
+  std::vector<std::pair<std::size_t, std::string>> notes_;  // (file face, note), file order
+  std::size_t notes_not_kept_ = 0;
   void new_pass();
   std::vector<std::uint32_t> seen_;  // per file vertex: the pass that last met it
   std::size_t reserved_vertices_ = 0, reserved_faces_ = 0;  // as reserve() was told

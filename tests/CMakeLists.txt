@@ -1,7 +1,8 @@
 # Unit tests (label "unit": no GL), and the commands run on real files (label "cli").
 include(GoogleTest)
 
-add_executable(meshio_tests normals_test.cpp read_test.cpp atomic_file_test.cpp file_lines_test.cpp)
+add_executable(meshio_tests normals_test.cpp read_test.cpp atomic_file_test.cpp file_lines_test.cpp
+  bulk_build_test.cpp)
 target_link_libraries(meshio_tests PRIVATE meshlit::meshio GTest::gtest_main meshlit_warnings)
 target_compile_definitions(meshio_tests PRIVATE
   MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1243,6 +1243,65 @@ TEST(LargeInput, polygonOf200kVerticesNamingOneTwiceIsDropped) {
       << m.report.messages[0];
 }
 
+// 60000 closed cones (three triangles each) that share their apex: every cone after the
+// first needs its own copy of the apex. Before, each face searched every copy made so far
+// for one with room (60 s here); the search now skips the copies whose fans have closed.
+TEST(LargeInput, sixtyThousandClosedFansAtOneVertexLoad) {
+  const std::size_t cones = 60'000;
+  std::string obj = "v 0 0 0\n";
+  for (std::size_t k = 0; k < cones; ++k)
+    obj += "v " + std::to_string(k) + " 1 0\nv " + std::to_string(k) + " 0 1\nv " +
+           std::to_string(k) + " 1 1\n";
+  for (std::size_t k = 0; k < cones; ++k) {
+    const std::string b = std::to_string(2 + 3 * k), c = std::to_string(3 + 3 * k),
+                      d = std::to_string(4 + 3 * k);
+    obj += "f 1 " + b + " " + c + "\nf 1 " + c + " " + d + "\nf 1 " + d + " " + b + "\n";
+  }
+  const LoadedMesh m = meshlit::read_mesh_bytes(obj, "obj", "cones.obj");
+  EXPECT_EQ(m.mesh.n_faces(), 3 * cones);
+  EXPECT_EQ(m.file_vertex_count, 1 + 3 * cones);
+  EXPECT_EQ(m.report.vertices_duplicated, cones - 1) << "one apex copy per cone after the first";
+  EXPECT_EQ(m.mesh.n_vertices(), m.file_vertex_count + cones - 1);
+}
+
+// A fan of 300000 triangles around one vertex: a clean mesh, built at once
+// (meshio/bulk_build.hpp). Its edges were bucketed by their lower vertex, the apex here,
+// and each searched the apex's bucket of 600000: now by the end with the smaller fan.
+TEST(LargeInput, aFanOf300kTrianglesAroundOneVertexLoads) {
+  const int n = 300'000;
+  std::vector<std::array<double, 3>> points{{0, 0, 0}};
+  std::vector<std::vector<int>> faces;
+  for (int i = 0; i <= n; ++i) {
+    const double a = 3.0 * i / n;  // radians: an open fan, less than a full turn
+    points.push_back({std::cos(a), std::sin(a), 0});
+    if (i) faces.push_back({0, i, i + 1});
+  }
+  const LoadedMesh m = meshlit::mesh_from_polygons(points, faces, "fan");
+  EXPECT_EQ(m.mesh.n_faces(), std::size_t(n));
+  EXPECT_FALSE(m.report.changed());
+  EXPECT_EQ(m.mesh.valence(Mesh::VertexHandle(0)), std::size_t(n + 1));
+}
+
+// ASCII and binary STL add each new corner's vertex as they meet it, between faces. A copy
+// made for a face OpenMesh refused then took a file vertex's place: a fin (three faces on one
+// edge) followed by one more triangle read as 9 vertices, one of them "isolated", where the
+// file has 8. Copies are now made once all faces are read, after the file's vertices.
+TEST(FaceRules, stlCopiesComeAfterEveryVertexOfTheFile) {
+  auto facet = [](const char* a, const char* b, const char* c) {
+    return std::string("facet normal 0 0 0\nouter loop\nvertex ") + a + "\nvertex " + b +
+           "\nvertex " + c + "\nendloop\nendfacet\n";
+  };
+  const std::string stl = "solid fin\n" + facet("0 0 0", "1 0 0", "0 1 0") +
+                          facet("1 0 0", "0 0 0", "0 -1 0") + facet("0 0 0", "1 0 0", "0 0 1") +
+                          facet("5 5 5", "6 5 5", "5 6 5") + "endsolid fin\n";
+  const LoadedMesh m = meshlit::read_mesh_bytes(stl, "stl", "fin.stl");
+  ASSERT_EQ(m.file_vertex_count, 8u);
+  ASSERT_EQ(m.mesh.n_vertices(), 9u);
+  EXPECT_EQ(m.file_vertex[8], 0u) << "the copy is of the fin's first vertex";
+  for (std::size_t v = 0; v < m.file_vertex_count; ++v)
+    EXPECT_FALSE(m.mesh.is_isolated(Mesh::VertexHandle(int(v)))) << "file vertex " << v;
+}
+
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
 // that appears again later (1 here, though 2 is the first to be met a second time).
 TEST(FaceRules, aFaceNamingVerticesTwiceNamesTheFirstOneThatRecurs) {
