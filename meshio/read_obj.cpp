@@ -12,8 +12,25 @@
 
 namespace meshlit::detail {
 
+namespace {
+// A backslash ending a line continues it on the next (the OBJ specification's rule, which
+// Blender and Assimp follow): at a lone "\\" before the line's end, moves to the next line
+// and says whether it has content. Used inside an `f` line, where exporters wrap long
+// polygons.
+bool continued(TextCursor& c) {
+  c.skip_space();
+  if (c.here() != '\\') return false;
+  const char* after = c.pos() + 1;
+  while (after < c.line_end() && (*after == ' ' || *after == '\t')) ++after;
+  if (after != c.line_end()) return false;
+  if (!c.next_line()) return false;
+  return !c.at_line_end();
+}
+}  // namespace
+
 void read_obj(const std::string& bytes, MeshBuilder& b) {
   TextCursor c(bytes, b.path());
+  c.skip_byte_order_mark();
   struct PendingFace {
     std::size_t first, count, line;
   };
@@ -47,13 +64,19 @@ void read_obj(const std::string& bytes, MeshBuilder& b) {
       normals.emplace_back(x, y, z);
     } else if (kw == "f") {
       PendingFace f{corners.size(), 0, c.line()};
-      while (!c.at_line_end()) {
+      for (;;) {
+        while (continued(c)) {
+        }
+        if (c.at_line_end()) break;
         long long v = resolve(c.integer("a vertex index", true), b.vertex_count(), "vertex");
         long long n = -1;
         if (c.try_char('/')) {
-          if (!c.peek('/') && !c.at_token_end()) c.integer("a texture index", true);  // unused
-          if (c.try_char('/'))
+          // Not past a space: in "1/ 2" the corner ends at the slash, and 2 is the next one.
+          if (c.here() != '/' && !c.at_token_end()) c.integer("a texture index", true);  // unused
+          if (c.try_char('/')) {
+            if (c.at_token_end()) c.fail("expected a normal index after '/' in a face corner");
             n = resolve(c.integer("a normal index", true), normals.size(), "normal");
+          }
         }
         if (!c.at_token_end()) c.fail("malformed face corner '" + c.token_here() + "'");
         if (v >= 0xffffffffll) b.bad_index(v + 1, c.place());

@@ -13,6 +13,7 @@ namespace meshlit::detail {
 
 void read_off(const std::string& bytes, MeshBuilder& b) {
   TextCursor c(bytes, b.path());
+  c.skip_byte_order_mark();
   auto next_content_line = [&](const char* expecting) {
     do {
       if (!c.next_line())
@@ -21,11 +22,17 @@ void read_off(const std::string& bytes, MeshBuilder& b) {
     } while (c.at_line_end());
   };
   next_content_line("the OFF header");
+  // [ST][C][N]OFF (Geomview's prefixes in their order; 4 and n, other dimensions, are not
+  // read). A vertex line is x y z, then the normal with N; colours and texture coordinates
+  // after that do not change the surface.
   std::string_view head = c.word();
-  const bool has_normals = head.find('N') != std::string_view::npos;
-  if (head.size() < 3 || head.substr(head.size() - 3) != "OFF" ||
-      head.find_first_of("4n") != std::string_view::npos)
-    c.fail("not an OFF header: '" + std::string(head) + "' (expected OFF, COFF, NOFF, CNOFF)");
+  std::string_view rest = head;
+  for (std::string_view prefix : {"ST", "C", "N"})
+    if (rest.substr(0, prefix.size()) == prefix) rest.remove_prefix(prefix.size());
+  const bool has_normals = head.size() >= 4 && head.substr(head.size() - 4) == "NOFF";
+  if (rest != "OFF")
+    c.fail("not an OFF header: '" + std::string(head) +
+           "' (expected OFF, with the prefixes ST, C, N in that order: COFF, NOFF, CNOFF, STOFF, ...)");
   if (c.peek('B')) {
     if (c.word() == "BINARY") c.fail("binary OFF is not supported");
     c.fail("unexpected word after the OFF keyword");
@@ -53,13 +60,16 @@ void read_off(const std::string& bytes, MeshBuilder& b) {
   std::vector<Vec3d> fn;
   for (long long f = 0; f < nf; ++f) {
     next_content_line("a face");
+    // A count above the vertex count must repeat a vertex: the face rules (read.hpp) drop or
+    // repair it, as in every other format. The indices are stored as they are read, so a
+    // count the line cannot hold fails at its end, having taken no more than the line.
     long long n = c.integer("the face's vertex count");
-    if (n < 1 || n > nv) c.fail("face vertex count " + std::to_string(n) + " is out of range");
-    idx.resize(std::size_t(n));
+    if (n < 0) c.fail("face vertex count " + std::to_string(n) + " is negative");
+    idx.clear();
     for (long long i = 0; i < n; ++i) {
       long long v = c.integer("a vertex index");
       if (v < 0 || v >= nv) b.bad_index(v, c.place());
-      idx[std::size_t(i)] = static_cast<std::uint32_t>(v);
+      idx.push_back(static_cast<std::uint32_t>(v));
     }
     // Anything after the indices is a face colour, which does not change the surface.
     if (has_normals) {

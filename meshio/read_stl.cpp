@@ -2,6 +2,7 @@
 // header says) and ASCII; corners with bit-identical coordinates are welded into one vertex.
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -47,6 +48,11 @@ class Welder {
   std::unordered_map<Key, std::uint32_t, Hash> map_;
 };
 
+std::string lowercase(std::string s) {
+  for (char& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
 float read_le_float(const char* p) {
   std::uint32_t u;
   std::memcpy(&u, p, 4);
@@ -64,8 +70,15 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
     std::memcpy(&count, bytes.data() + 80, 4);
     if constexpr (kBigEndianHost) count = __builtin_bswap32(count);
   }
-  const bool looks_ascii = size >= 5 && bytes.compare(0, 5, "solid") == 0;
-  if (size >= 84 && 84 + 50ull * count == size) {  // binary, whatever its header says
+  // ASCII STL starts with "solid", in any case, after white space or a byte order mark.
+  std::size_t first = bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  while (first < size && std::isspace(static_cast<unsigned char>(bytes[first]))) ++first;
+  const bool looks_ascii = size >= first + 5 && lowercase(bytes.substr(first, 5)) == "solid";
+  // Binary whenever the size fits the count, whatever its header says; a binary file with
+  // bytes after its last triangle (some exporters pad) is read too, and the report says so.
+  const bool binary = size >= 84 && (84 + 50ull * count == size ||
+                                     (!looks_ascii && count > 0 && 84 + 50ull * count < size));
+  if (binary) {
     Welder w(b);
     w.reserve(count / 2 + 3);
     b.reserve(count / 2 + 3, count);
@@ -77,6 +90,9 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
                         read_le_float(rec + 12 * k + 8), Place{0, t});
       b.add_face(v, 3, Place{0, t});
     }
+    if (const std::uint64_t extra = size - (84 + 50ull * count))
+      b.note(std::to_string(extra) + " bytes after the last of the " + std::to_string(count) +
+             " triangles the header declares: ignored");
     return;
   }
   if (!looks_ascii) {
@@ -93,10 +109,12 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
     // "solid" starts the header of some binary STL files too: unless the line after it starts
     // a facet (or ends the solid), this is no ASCII STL, and its size says no binary STL.
     TextCursor peek(bytes, b.path());
-    peek.next_line();
-    while (peek.next_line() && peek.at_line_end(false)) {
+    peek.skip_byte_order_mark();
+    while (peek.next_line() && peek.at_line_end(false)) {  // to the "solid" line
     }
-    const std::string_view next = peek.word();
+    while (peek.next_line() && peek.at_line_end(false)) {  // to the one after it
+    }
+    const std::string next = lowercase(std::string(peek.word()));
     if (next != "facet" && next != "endsolid")
       throw InputError(b.path(), "header",
                        "neither ASCII STL (no 'facet' after 'solid ...') nor binary STL (84 + 50 x " +
@@ -105,6 +123,7 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
                            " triangles; the file has " + std::to_string(size) + " bytes)");
   }
   TextCursor c(bytes, b.path());
+  c.skip_byte_order_mark();
   Welder w(b);
   std::uint32_t v[3];
   int in_loop = -1;  // corners seen in the current loop, -1 outside a loop
@@ -112,14 +131,16 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
   std::size_t loop_line = 0, facet_line = 0;
   while (c.next_line()) {
     if (c.at_line_end(false)) continue;
-    std::string_view kw = c.word();
+    // Keywords in any case: some exporters write "SOLID", "FACET NORMAL".
+    const std::string_view word = c.word();
+    const std::string kw = lowercase(std::string(word));
     if (kw == "solid") {
       in_solid = true;
     } else if (kw == "endsolid") {
       ended = true;
       in_solid = false;
     } else if (kw == "facet" || kw == "endfacet") {
-      if (!in_solid) c.fail("'" + std::string(kw) + "' outside 'solid'");
+      if (!in_solid) c.fail("'" + std::string(word) + "' outside 'solid'");
       facet_line = kw == "facet" ? c.line() : 0;
     } else if (kw == "outer") {
       if (in_loop >= 0) c.fail("'outer loop' inside a loop");
@@ -138,7 +159,7 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
       b.add_face(v, 3, Place{facet_line ? facet_line : loop_line, 0});
       in_loop = -1;
     } else {
-      c.fail("unexpected '" + std::string(kw) + "' in ASCII STL");
+      c.fail("unexpected '" + std::string(word) + "' in ASCII STL");
     }
   }
   if (in_loop >= 0 || in_solid || !ended)

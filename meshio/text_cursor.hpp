@@ -39,6 +39,12 @@ class TextCursor {
     next_ = line_end_ == end_ ? end_ : line_end_ + (line_end_ == cr && cr + 1 == nl ? 2 : 1);
     return true;
   }
+  // Before the first line: steps over a UTF-8 byte order mark, which some Windows tools
+  // write at the start of a text file (Assimp drops it too). Without this the first keyword
+  // reads as "\xEF\xBB\xBFv" and its line is lost.
+  void skip_byte_order_mark() {
+    if (!started_ && end_ - p_ >= 3 && std::memcmp(p_, "\xEF\xBB\xBF", 3) == 0) p_ += 3;
+  }
   std::size_t line() const { return line_; }
   Place place() const { return Place{line_, 0}; }
 
@@ -106,10 +112,13 @@ class TextCursor {
     p_ = q;
     return v;
   }
-  // True when the next character ends a token.
+  // True when the next character ends a token (a '#' starts a comment, as number() and
+  // integer() take it).
   bool at_token_end() const {
-    return p_ == line_end_ || std::isspace(static_cast<unsigned char>(*p_));
+    return p_ == line_end_ || std::isspace(static_cast<unsigned char>(*p_)) || *p_ == '#';
   }
+  // The next character, without skipping space; '\0' at the end of the line.
+  char here() const { return p_ < line_end_ ? *p_ : '\0'; }
 
   [[noreturn]] void fail(const std::string& cause) const {
     throw InputError(path_, place_str(), cause);

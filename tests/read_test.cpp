@@ -36,6 +36,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -522,6 +523,108 @@ TEST(LineEnds, errorsNameTheSameLineWithCrOrCrlf) {
       } catch (const InputError& e) {
         EXPECT_EQ(e.place(), lf_place) << e.what();
       }
+    }
+  }
+}
+
+// Files as real tools write them, which a hostile-input hunt found misread (each case: the
+// text, and the faces' corners as the file means them, 0-based).
+struct WrittenAs {
+  const char* name;
+  const char* format;
+  std::string text;
+  std::vector<std::vector<std::uint32_t>> faces;
+  std::size_t vertices;
+};
+
+std::string stl_facets(const char* solid, const char* facet, const char* vertex) {
+  std::string s = std::string(solid) + " x\n";
+  for (const char* tri : {"0 0 0|1 0 0|0 1 0", "1 0 0|1 1 0|0 1 0"}) {
+    s += std::string(facet) + " normal 0 0 1\nouter loop\n";
+    std::string t = tri;
+    for (std::size_t a = 0, b; a <= t.size(); a = b + 1) {
+      b = t.find('|', a);
+      if (b == std::string::npos) b = t.size();
+      s += std::string(vertex) + " " + t.substr(a, b - a) + "\n";
+    }
+    s += "endloop\nendfacet\n";
+  }
+  return s + "endsolid x\n";
+}
+
+const std::string kSquare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+
+const WrittenAs kWrittenAs[] = {
+    // Was: the first keyword read as "\xEF\xBB\xBFv", the first vertex lost, and the face
+    // drawn on the next three.
+    {"objByteOrderMark", "obj", "\xEF\xBB\xBF" + kSquare + "f 1 2 3\n", {{0, 1, 2}}, 4},
+    // Was: "1/" skipped the space and took 2 as its texture index: the quad read as 1 4 3.
+    {"objCornerEndingInASlash", "obj", kSquare + "f 1/ 2 3 4\n", {{0, 1, 2, 3}}, 4},
+    // Was: refused ("malformed face corner '#x'"), where "v 1 0 0#c" loaded.
+    {"objCommentRightAfterACorner", "obj", kSquare + "f 1 2 3#x\n", {{0, 1, 2}}, 4},
+    // Was: refused at the backslash; the OBJ specification continues the line.
+    {"objFaceContinuedOnTheNextLine", "obj", kSquare + "f 1 2 \\\n  3 4\n", {{0, 1, 2, 3}}, 4},
+    {"objFaceContinuedTwice", "obj", kSquare + "f 1 \\\n2 \\\n 3 4\n", {{0, 1, 2, 3}}, 4},
+    // Were: read as binary and refused ("declares 824193056 triangles").
+    {"stlAsciiInCapitals", "stl", stl_facets("SOLID", "FACET", "VERTEX"), {{0, 1, 2}, {1, 3, 2}}, 4},
+    {"stlAsciiAfterSpaces", "stl", "  \n " + stl_facets("solid", "facet", "vertex"),
+     {{0, 1, 2}, {1, 3, 2}}, 4},
+    {"stlAsciiByteOrderMark", "stl", "\xEF\xBB\xBF" + stl_facets("solid", "facet", "vertex"),
+     {{0, 1, 2}, {1, 3, 2}}, 4},
+    // Was: refused ("face vertex count 4 is out of range" with 3 vertices); OBJ and PLY repair
+    // the same face, and so does OFF now.
+    {"offFaceWithMoreCornersThanTheFileHasVertices", "off",
+     "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2 2\n", {{0, 1, 2}}, 3},
+    {"offByteOrderMark", "off", "\xEF\xBB\xBFOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", {{0, 1, 2}}, 3},
+    {"offTextureAndColourPrefixes", "off", "STCOFF\n3 1 0\n0 0 0 1 1 1 1 0 0\n1 0 0 1 1 1 1 1 0\n"
+     "0 1 0 1 1 1 1 0 1\n3 0 1 2\n", {{0, 1, 2}}, 3},
+};
+
+class FileAsWritten : public ::testing::TestWithParam<WrittenAs> {};
+
+TEST_P(FileAsWritten, readsTheFacesTheFileMeans) {
+  const WrittenAs& w = GetParam();
+  const LoadedMesh m = meshlit::read_mesh_bytes(w.text, w.format, std::string(w.name) + "." + w.format);
+  EXPECT_EQ(m.file_vertex_count, w.vertices);
+  std::vector<std::vector<std::uint32_t>> faces;
+  for (std::size_t f = 0; f + 1 < m.face_start.size(); ++f)
+    faces.emplace_back(m.corner_vertex.begin() + m.face_start[f],
+                       m.corner_vertex.begin() + m.face_start[f + 1]);
+  EXPECT_EQ(faces, w.faces) << joined(m.report.messages);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hunt, FileAsWritten, ::testing::ValuesIn(kWrittenAs),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// A binary STL with bytes after its last triangle is read, and the report says how many.
+TEST(FileAsWritten, binaryStlWithTrailingBytesIsReadAndSaid) {
+  std::string stl(80, ' ');
+  const std::uint32_t count = 1;
+  stl.append(reinterpret_cast<const char*>(&count), 4);
+  const float tri[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+  stl.append(reinterpret_cast<const char*>(tri), sizeof tri);
+  stl.append(2, '\0');
+  stl.append(7, 'x');  // padding
+  const LoadedMesh m = meshlit::read_mesh_bytes(stl, "stl", "padded.stl");
+  EXPECT_EQ(m.mesh.n_faces(), 1u);
+  ASSERT_EQ(m.report.messages.size(), 1u);
+  EXPECT_NE(m.report.messages[0].find("7 bytes after the last of the 1 triangles"), std::string::npos)
+      << m.report.messages[0];
+}
+
+// Still refused, with the place: a corner "1//" with no normal index (it took the next corner's
+// index before), and an OFF keyword with its prefixes out of order or repeated.
+TEST(FileAsWritten, malformedCornersAndHeadersAreStillRefused) {
+  for (const auto& [text, format, cause] :
+       {std::tuple{kSquare + "f 1// 2 3\n", "obj", "expected a normal index"},
+        std::tuple{std::string("NNNOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "off", "not an OFF header"},
+        std::tuple{std::string("NCOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "off", "not an OFF header"}}) {
+    try {
+      meshlit::read_mesh_bytes(text, format, "bad");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const meshlit::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(cause), std::string::npos) << e.what();
+      EXPECT_NE(e.place(), "") << e.what();
     }
   }
 }
