@@ -30,6 +30,14 @@ struct EyeLight {
   double spot_exponent = 0;
 };
 
+// A point on the cone's edge is lit (the contract), however c rounds: c is compared with
+// cos(cutoff) less an allowance, kSpotEdgeDouble in the CPU reference (spot_factor), where c
+// comes out 1/sqrt(2) less one ulp on a 45-degree edge, and kSpotEdgeFloat on the GPU
+// (vtk_scene.cpp), where c = 1 comes out below 1. A 90-degree cutoff, cos = 0, gets none:
+// nothing behind a spot is lit.
+constexpr double kSpotEdgeDouble = 1e-14;  // some 50 ulps of 1
+constexpr double kSpotEdgeFloat = 1e-6;    // some 16 ulps of 1: 0.08 degrees about a 0 cutoff's axis
+
 // The model matrix M = step[0] * step[1] * ... (rotate in degrees about a normalized axis).
 glm::dmat4 model_matrix(const std::vector<TransformStep>& steps);
 

@@ -213,7 +213,10 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     attenuation.push_back(glm::dvec4(k / scale.back(), std::max(1e-20 / scale.back(), 1e-37)));
     spot_dir.push_back(l.spot_direction);
     // A light without a spot, in a shader that evaluates every spot anyway: always inside.
-    spot_cos.push_back(l.spot ? l.spot_cos_cutoff : -2.0);
+    // The edge's allowance for float's rounding of c (model.hpp, kSpotEdgeFloat).
+    spot_cos.push_back(!l.spot                    ? -2.0
+                       : l.spot_cos_cutoff == 0.0 ? 0.0
+                                                  : l.spot_cos_cutoff - kSpotEdgeFloat);
     // Past float's range c^exponent would be pow(c, inf); as with shininess, any exponent this
     // large gives the same image (0 for c < 1, 1 for c = 1).
     spot_exp.push_back(l.spot ? std::min(l.spot_exponent, 1e30) : 0.0);
@@ -328,7 +331,8 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   if (from_file && lm.file_corner_normals.empty())
     throw InputError(
         lm.path, "",
-        "the scene asks for the file's vertex normals (normals.vertex \"file\") and it has none");
+        std::string("the scene asks for the file's vertex normals (normals.vertex \"file\") and ") +
+            (lm.file_normals_partial ? "not every face corner has one in it" : "it has none"));
 
   // Render vertices: one per normal slot; one per face corner where every corner has a normal
   // of its own (the file's own normals); flat shading needs none, its per-face values go to a
@@ -336,9 +340,9 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   const bool flat = scene.shading == Shading::flat;
   const bool per_corner = from_file && !flat;
   Normals<double> n;
-  if (flat)
+  if (flat || from_file)  // the file's normals fall back on the face's where they have none
     compute_face_normals<double>(table, o.face, n.face);
-  else if (!from_file)
+  if (!flat && !from_file)
     compute_normals(table, o, n);
   impl_->stats.normals_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -382,14 +386,27 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     double* pp = xyz->GetPointer(0);
     float* np = normals->GetPointer(0);
     render_vertex.resize(nc);
-    for (std::size_t c = 0; c < nc; ++c) {
-      const Vec3d& p = table.points[table.corner_vertex[c]];
-      for (int k = 0; k < 3; ++k) {
-        pp[3 * c + k] = p[k];
-        np[3 * c + k] = float(lm.file_corner_normals[c][k]);
+    for (std::size_t face = 0; face < table.face_count(); ++face)
+      for (std::size_t c = table.face_start[face]; c < table.face_start[face + 1]; ++c) {
+        const Vec3d& p = table.points[table.corner_vertex[c]];
+        // Made unit here, in double, by the largest component first: a stored [1e300, 0, 0]
+        // would be inf in float. A zero normal has no direction, and the corner takes its
+        // face's normal, as Phong's vanishing blend does (the contract's n is unit), so that
+        // Gouraud and Phong agree on it.
+        Vec3d fn = lm.file_corner_normals[c];
+        const double big = std::max({std::abs(fn[0]), std::abs(fn[1]), std::abs(fn[2])});
+        if (big > 0) {
+          fn /= big;
+          fn /= fn.norm();
+        } else {
+          fn = n.face[face];
+        }
+        for (int k = 0; k < 3; ++k) {
+          pp[3 * c + k] = p[k];
+          np[3 * c + k] = float(fn[k]);
+        }
+        render_vertex[c] = vtkIdType(c);
       }
-      render_vertex[c] = vtkIdType(c);
-    }
   } else {
     const std::size_t slots = n.vertex.size();
     xyz->SetNumberOfTuples(vtkIdType(slots));

@@ -163,6 +163,7 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
   out_.file_face.push_back(static_cast<std::uint32_t>(file_face));
   out_.corner_vertex.insert(out_.corner_vertex.end(), idx_.begin(), idx_.end());
   out_.face_start.push_back(static_cast<std::uint32_t>(out_.corner_vertex.size()));
+  some_corners_have_normals_ = some_corners_have_normals_ || normals;
   bool normals_usable = normals && all_corners_have_normals_;
   for (const Vec3d& n : nrm_)
     if (normals_usable && !(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]))) {
@@ -302,6 +303,7 @@ void MeshBuilder::finish() {
     out_.vertex_line.shrink_to_fit();
   }
   if (!all_corners_have_normals_) {
+    out_.file_normals_partial = some_corners_have_normals_;
     out_.file_corner_normals.clear();
     out_.file_corner_normals.shrink_to_fit();
   }

@@ -30,13 +30,15 @@ EyeLight point(glm::dvec3 at, glm::dvec3 att = {1, 0, 0}) {
   l.attenuation = att;
   return l;
 }
+// Through eye_lights, as a scene's camera-frame spot: the cone's edge is set up there.
 EyeLight spot(glm::dvec3 at, glm::dvec3 dir, double cutoff, double exponent) {
-  EyeLight l = point(at);
-  l.spot = true;
-  l.spot_direction = glm::normalize(dir);
-  l.spot_cos_cutoff = cos_degrees(cutoff);
-  l.spot_exponent = exponent;
-  return l;
+  Light l;
+  l.position = glm::dvec4(at, 1);
+  l.frame = LightFrame::camera;
+  l.ambient = Rgba(0, 0, 0, 1);
+  l.diffuse = l.specular = Rgba(1, 1, 1, 1);
+  l.spot = Spotlight{dir, cutoff, exponent};
+  return eye_lights({l}, glm::dmat4(1), glm::dmat4(1)).at(0);
 }
 bool finite(const Rgba& c) {
   return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
@@ -139,6 +141,17 @@ TEST(Model, spotCutoffNinetyLightsNothingBehind) {
   EXPECT_EQ(spot_factor(s, light_vector(s, {1, 0, 0}, {0, 0, 1})), 1);     // exactly sideways: lit
   EXPECT_EQ(spot_factor(s, light_vector(s, {1, 0, 1e-9}, {0, 0, 1})), 0);  // just behind: not
   EXPECT_EQ(spot_factor(s, light_vector(s, {0, 0, 5}, {0, 0, 1})), 0);
+}
+
+// Exactly on the edge in real numbers, one ulp outside it in double: 45 degrees off the axis,
+// c = 1/sqrt(2) rounds to 0.7071067811865475 and cos(45 degrees) to ...476. The contract lights
+// the edge (an audit found the CPU reference black here and the GPU lit).
+TEST(Model, spotEdgeAtFortyFiveDegreesIsLitThoughCRoundsBelowIt) {
+  const EyeLight s = spot({0, 0, 1}, {0, 0, -1}, 45, 0);
+  const glm::dvec3 l = light_vector(s, {1, 0, 0}, {0, 0, 1});
+  ASSERT_LT(-glm::dot(l, s.spot_direction), cos_degrees(45));
+  EXPECT_EQ(spot_factor(s, l), 1);
+  EXPECT_EQ(spot_factor(s, light_vector(s, {1.000001, 0, 0}, {0, 0, 1})), 0);
 }
 
 TEST(Model, spotCutoffZeroLightsOnlyItsAxis) {

@@ -279,6 +279,48 @@ TEST(SpotEdge, pointOnTheConeEdgeIsLitOnTheGpu) {
   EXPECT_GT(checked, 500);
 }
 
+// Two more edges, which float rounds: found by an audit, each lit on the CPU or the GPU but not
+// both before the edge got its allowance (model.hpp, kSpotEdgeFloat). Each predicted from the
+// equation with the default material: 0.2 * 0.2 global ambient + 0.8 * n.l. Metric: every pixel
+// well inside the face within 1 of that.
+int worst_inside(const Render& r, int want, int x0, int x1, int y0, int y1) {
+  int worst = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(r.image.at(x, y)[k] - want));
+  return worst;
+}
+
+// Flat: a one-quad plane lit at its centroid (the origin) by a spot of cutoff 0 aimed exactly
+// there from (0.3, 0.7, 1.1); c = 1 comes out below 1 in float. n.l = 1.1 / sqrt(1.79).
+TEST(SpotEdge, cutoffZeroAimedAtTheCentroidLightsTheFlatFace) {
+  const Scene s = with(R"("shading": "flat", "lights": [{"position": [0.3, 0.7, 1.1, 1],
+      "spot": {"direction": [-0.3, -0.7, -1.1], "cutoff": 0}}])");
+  const Render r = render(plane(1), s);
+  const int want = int(std::lround(255 * (0.04 + 0.8 * 1.1 / std::sqrt(1.79))));
+  EXPECT_LE(worst_inside(r, want, 60, 100, 45, 75), 1) << "want " << want;
+}
+
+// Gouraud: a diamond whose four corners lie exactly 45 degrees off the axis of a spot at
+// (0, 0, 1) with cutoff 45; every corner is on the edge, so the whole face has the corners'
+// colour, n.l = 1/sqrt(2). In double c comes out one ulp below cos(45 degrees).
+TEST(SpotEdge, fortyFiveDegreeEdgeLightsEveryCornerInGouraud) {
+  const LoadedMesh diamond =
+      mesh_from_polygons({{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}}, {{0, 1, 2}, {0, 2, 3}}, "diamond");
+  for (const char* lighting : {"gpu", "cpu"}) {
+    SCOPED_TRACE(lighting);
+    const Scene s = with(R"("shading": "gouraud", "lights": [{"position": [0, 0, 1, 1],
+        "spot": {"direction": [0, 0, -1], "cutoff": 45}}])");
+    test::OffscreenScene drawn(diamond, s, std::string(lighting) == "cpu");
+    Render r;
+    r.image.w = s.width;
+    r.image.h = s.height;
+    r.image.rgb = drawn.rgb();
+    const int want = int(std::lround(255 * (0.04 + 0.8 * std::sqrt(0.5))));
+    EXPECT_LE(worst_inside(r, want, 72, 88, 55, 65), 1) << "want " << want;
+  }
+}
+
 TEST(SphereImage, directionalLightAtTheCentre) {
   ExactSurface e = make_surface({Surface::sphere, 5, false, 1});
   const LoadedMesh sphere = as_loaded(std::move(e.mesh), "sphere");
@@ -903,6 +945,47 @@ TEST(PhongFold, faceNormalFollowsTheWindingThroughAMirror) {
     const Render r = render(quad, s);
     const glm::ivec3 got = r.image.at(80, 60);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1) << "channel " << k;
+  }
+}
+
+// A file normal with no direction, or one past float's range, in every shading that uses the
+// file's normals. Before, a stored [0, 0, 0] lit Gouraud black (n = 0) and Phong fully (its
+// vanishing blend takes the face normal); [0, 0, 1e300] went to the GPU as inf. Now each is
+// made unit in double, a zero one taking its face's normal: a quad facing +z under a light
+// from +z, default material, 0.2 * 0.2 + 0.8 * 1 -> 214 everywhere.
+TEST(FileNormals, zeroAndHugeStoredNormalsLightAsTheFacesNormal) {
+  for (const char* vn : {"0 0 0", "0 0 1e300", "0 0 -0"}) {
+    const std::string obj = std::string("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn ") + vn +
+                            "\nf 1//1 2//1 3//1 4//1\n";
+    const LoadedMesh quad = read_mesh_bytes(obj, "obj", "quad.obj");
+    ASSERT_FALSE(quad.file_corner_normals.empty());
+    for (const char* shading : {"gouraud", "phong"})
+      for (bool cpu : {false, true}) {
+        if (cpu && std::string(shading) == "phong") continue;  // the CPU lights vertices
+        SCOPED_TRACE(std::string(vn) + " " + shading + (cpu ? " cpu" : " gpu"));
+        const Scene s = with(std::string(R"("normals": {"vertex": "file"}, "shading": ")") +
+                             shading + R"(", "lights": [{"position": [0, 0, 1, 0]}])");
+        test::OffscreenScene drawn(quad, s, cpu);
+        Render r;
+        r.image.w = s.width;
+        r.image.h = s.height;
+        r.image.rgb = drawn.rgb();
+        EXPECT_LE(worst_inside(r, 214, 60, 100, 45, 75), 1);
+      }
+  }
+}
+
+// "file" on a mesh some of whose corners have normals: refused, and said so (it said "it has
+// none" of a file that has some).
+TEST(FileNormals, someCornersWithoutNormalsAreRefusedForWhatTheyAre) {
+  const LoadedMesh m = read_mesh_bytes(
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n", "obj", "partial.obj");
+  const Scene s = with(R"("normals": {"vertex": "file"})");
+  try {
+    test::OffscreenScene drawn(m, s);
+    ADD_FAILURE() << "drawn";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not every face corner has one"), std::string::npos) << e.what();
   }
 }
 
