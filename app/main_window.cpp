@@ -160,7 +160,8 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
       if (scene.mesh.empty()) throw InputError(path, "mesh", "the scene names no mesh to open");
       mesh_path = (fs::path(dir) / scene.mesh).string();
     }
-    auto mesh = std::make_shared<LoadedMesh>(read_mesh_file(mesh_path));
+    // In place, not through make_shared: a LoadedMesh does not move, it copies (shot_item.cpp).
+    std::shared_ptr<LoadedMesh> mesh(new LoadedMesh(read_mesh_file(mesh_path)));
     if (orient_) orient_mesh(*mesh);
     // --mtl only: the scene format's material defaults are OpenGL's, not the mesh file's.
     MaterialOverrides from_file;
@@ -252,7 +253,7 @@ std::string MainWindow::set_orient(bool on) {
   if (!mesh_) return {};
   // Read again rather than kept twice: unticking gives back the file's own winding.
   try {
-    auto mesh = std::make_shared<LoadedMesh>(read_mesh_file(mesh_path_));
+    std::shared_ptr<LoadedMesh> mesh(new LoadedMesh(read_mesh_file(mesh_path_)));
     if (on) orient_mesh(*mesh);
     view_->set_mesh(*mesh, scene_);
     mesh_ = std::move(mesh);

@@ -44,7 +44,10 @@ struct LoadReport {
   }
 };
 
-// A mesh as read from a file. Mesh vertex i < file_vertex_count is the file's vertex i; the
+// A mesh as read from a file. It does not move: OpenMesh's mesh has no move constructor, so a
+// "move" copies it. Keep one where it is made (`new LoadedMesh(read_mesh_file(path))` builds in
+// place from the returned value; make_unique and make_shared would copy it).
+// Mesh vertex i < file_vertex_count is the file's vertex i; the
 // vertices after them are copies made for faces OpenMesh refused, and `file_vertex` maps every
 // mesh vertex back to the file's index, which is the identity a user sees.
 struct LoadedMesh {
