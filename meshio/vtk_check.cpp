@@ -605,6 +605,7 @@ class Vtp {
   void run() {
     scan();
     if (!root_seen_) return;  // not a VTKFile: VTK's own error says so
+    if (appended_base64_ && appended_ != std::string::npos) index_stops();
     const std::string order = root_.count("byte_order") ? root_["byte_order"] : "LittleEndian";
     big_endian_ = order == "BigEndian";
     const std::string ht = root_.count("header_type") ? root_["header_type"] : "UInt32";
@@ -791,14 +792,18 @@ class Vtp {
     if (c == '/') return 63;
     return -1;
   }
-  // Decodes the base64 text `t` from `pos` (whitespace skipped) as one stream of `max_bytes`
-  // bytes at most (quads are decoded until the stream's padding or `max_bytes`).
-  static std::string decode(const std::string& t, std::size_t& pos, u128 max_bytes) {
+  // Decodes the base64 text `t` from `pos` as one stream of `max_bytes` bytes at most (quads
+  // are decoded until the stream's padding, a character that is not base64, or `max_bytes`).
+  // Whitespace is skipped in an array's inline text (`skip_space`), not in appended data:
+  // VTK's stream (vtkBase64InputStream) reads appended data four characters at a time and
+  // takes a space there for the end of the data, as base64_bytes_from does.
+  static std::string decode(const std::string& t, std::size_t& pos, u128 max_bytes,
+                            bool skip_space) {
     std::string out;
     int quad[4], n = 0;
     while (pos < t.size() && u128(out.size()) < max_bytes) {
       const char c = t[pos++];
-      if (std::isspace(static_cast<unsigned char>(c))) continue;
+      if (skip_space && std::isspace(static_cast<unsigned char>(c))) continue;
       quad[n++] = c == '=' ? -2 : b64(c);
       if (n < 4) continue;
       n = 0;
@@ -813,6 +818,41 @@ class Vtp {
     }
     return out;
   }
+
+  // Appended base64 data is one text which every array's offset points into, and any number of
+  // arrays may point at the same bytes. What decode() gets from a position there is fixed by the
+  // first character from it on that is not a base64 digit (padding, the '<' of
+  // </AppendedData>, a space, anything else), so a block's length is checked against that
+  // instead of by decoding the block: stops_[k] is the first such character at or after
+  // appended_ + 64 k, made in one pass, and finding it from any position takes at most 64
+  // steps. (Decoding each array's block whole cost K x L for K arrays over L bytes: 34 s for
+  // 1500 arrays over 4 MB.)
+  std::vector<std::size_t> stops_;
+  static bool stop(char c) { return b64(c) < 0; }
+  void index_stops() {
+    stops_.assign((s_.size() - appended_) / 64 + 1, s_.size());
+    std::size_t next = s_.size();
+    for (std::size_t i = s_.size(); i-- > appended_;) {
+      if (stop(s_[i])) next = i;
+      if ((i - appended_) % 64 == 0) stops_[(i - appended_) / 64] = next;
+    }
+  }
+  std::size_t stop_from(std::size_t p) const {
+    const std::size_t k = (p - appended_ + 63) / 64;  // the first entry at or after p
+    const std::size_t boundary = std::min(appended_ + 64 * k, s_.size());
+    for (std::size_t i = p; i < boundary; ++i)
+      if (stop(s_[i])) return i;
+    return k < stops_.size() ? stops_[k] : s_.size();
+  }
+  // The bytes decode(s_, p, any, false) gives: 3 for each whole quad before the stop, and 1 or
+  // 2 more when the stop is the third or fourth character of a quad the file completes.
+  u128 base64_bytes_from(std::size_t p) const {
+    const std::size_t t = stop_from(p), j = (t - p) % 4;
+    u128 bytes = u128(t - p) / 4 * 3;
+    if (j >= 2 && t < s_.size() && s_.size() - t > 3 - j) bytes += j - 1;
+    return bytes;
+  }
+
   std::uint64_t word(const std::string& b, std::size_t at, unsigned n) const {
     std::uint64_t v = 0;
     for (unsigned i = 0; i < n; ++i) {
@@ -830,15 +870,17 @@ class Vtp {
     return 0;
   }
 
-  // The array's data, decompressed (only for what is decoded: offsets), or just its length in
-  // bytes: the header's sizes must be backed by the bytes present.
+  // The array's length in bytes (words in ASCII), and the first `want` bytes (words) of its
+  // data, decompressed (only for what is decoded: offsets); the header's sizes must be backed
+  // by the bytes present. Only what is wanted is copied or decoded: arrays may share one block
+  // of appended data (see stops_), and each copying or decoding it whole made K x L.
   struct Block {
     u128 length = 0;     // bytes of data, uncompressed
-    std::string data;    // when asked for
+    std::string data;    // the first `want` bytes
     bool ascii = false;
-    std::vector<std::string> words;  // ascii
+    std::vector<std::string> words;  // ascii: the first `want` words
   };
-  Block block(const XmlArray& a, bool want_data) const {
+  Block block(const XmlArray& a, u128 want) const {
     Block out;
     const std::string format = attr(a, "format");
     const std::string what = attr(a, "Name").empty() ? a.section : a.section + " " + attr(a, "Name");
@@ -851,7 +893,7 @@ class Vtp {
         const std::size_t b = i;
         while (i < t.size() && !std::isspace(static_cast<unsigned char>(t[i]))) ++i;
         if (i > b) {
-          if (want_data) out.words.push_back(t.substr(b, i - b));
+          if (out.length < want) out.words.push_back(t.substr(b, i - b));
           ++out.length;
         }
       }
@@ -873,36 +915,48 @@ class Vtp {
     }
     const unsigned hs = header_size_;
     const std::size_t end = appended ? appended_end_ : src->size();
+    // That `n` bytes of `part` are there from pos (bytes base64 holds from it, or bytes left).
+    auto need_bytes = [&](u128 n, u128 held, const char* part) {
+      if (n > held)
+        fail(a.at, what + ": its " + part + " needs " + std::to_string(std::uint64_t(n)) +
+                       (base64 ? " bytes but the base64 data holds " : " bytes but only ") +
+                       std::to_string(std::uint64_t(held)) + (base64 ? "" : " are left"));
+    };
     auto take = [&](u128 n, const char* part) -> std::string {
       if (base64) {
-        std::string d = decode(*src, pos, n);
-        if (u128(d.size()) < n)
-          fail(a.at, what + ": its " + part + " needs " + std::to_string(std::uint64_t(n)) +
-                         " bytes but the base64 data holds " + std::to_string(d.size()));
+        std::string d = decode(*src, pos, n, !appended);
+        need_bytes(n, d.size(), part);
         return d;
       }
-      if (n > end - pos)
-        fail(a.at, what + ": its " + part + " needs " + std::to_string(std::uint64_t(n)) +
-                       " bytes but only " + std::to_string(end - pos) + " are left");
+      need_bytes(n, end - pos, part);
       std::string d = src->substr(pos, std::size_t(n));
       pos += std::size_t(n);
       return d;
     };
+    // The same check without copying or decoding, for the data of an appended array (its last
+    // part: pos is not moved on). Inline, the array's own text is decoded: linear in the file.
+    auto present = [&](u128 n, const char* part) {
+      if (base64 && !appended) (void)take(n, part);
+      else need_bytes(n, base64 ? base64_bytes_from(pos) : end - pos, part);
+    };
     if (compressor_.empty()) {
       if (base64) {
-        // One base64 stream: the header, then the data.
-        std::string d = decode(*src, pos, u128(end) * 3);
-        if (d.size() < hs) fail(a.at, what + ": its header needs " + std::to_string(hs) + " bytes");
+        // One base64 stream: the header, then the data; appended, only the header and the
+        // bytes wanted are decoded, and the length is checked against base64_bytes_from.
+        const std::size_t start = pos;
+        const std::string d = decode(*src, pos, appended ? hs + want : u128(end) * 3, !appended);
+        const u128 held = appended ? base64_bytes_from(start) : d.size();
+        if (held < hs) fail(a.at, what + ": its header needs " + std::to_string(hs) + " bytes");
         out.length = word(d, 0, hs);
-        if (out.length > d.size() - hs)
+        if (out.length > held - hs)
           fail(a.at, what + ": its header says " + std::to_string(std::uint64_t(out.length)) +
-                         " bytes but the base64 data holds " + std::to_string(d.size() - hs));
-        if (want_data) out.data = d.substr(hs, std::size_t(out.length));
+                         " bytes but the base64 data holds " + std::to_string(std::uint64_t(held - hs)));
+        if (want) out.data = d.substr(hs, std::size_t(std::min(out.length, want)));
       } else {
         const std::string h = take(hs, "header");
         out.length = word(h, 0, hs);
-        const std::string d = take(out.length, "data");
-        if (want_data) out.data = d;
+        need_bytes(out.length, end - pos, "data");
+        if (want) out.data = src->substr(pos, std::size_t(std::min(out.length, want)));
       }
       return out;
     }
@@ -912,7 +966,7 @@ class Vtp {
     std::string h;
     if (base64) {
       std::size_t probe = pos;
-      const std::string first = decode(*src, probe, 3 * hs);
+      const std::string first = decode(*src, probe, 3 * hs, !appended);
       if (first.size() < 3 * hs) fail(a.at, what + ": its compression header is cut short");
       const std::uint64_t nb = word(first, 0, hs);
       if (u128(nb) * hs > u128(end - pos)) fail(a.at, what + ": " + std::to_string(nb) + " compressed blocks cannot fit");
@@ -931,10 +985,14 @@ class Vtp {
     if (out.length > compressed * 1032 + 64 * u128(nb))
       fail(a.at, what + ": " + std::to_string(std::uint64_t(out.length)) +
                      " bytes claimed from " + std::to_string(std::uint64_t(compressed)) + " compressed");
+    if (!want) {
+      present(compressed, "compressed data");
+      return out;
+    }
     const std::string z = take(compressed, "compressed data");
-    if (want_data) {
+    {
       std::size_t at = 0;
-      for (std::uint64_t i = 0; i < nb; ++i) {
+      for (std::uint64_t i = 0; i < nb && u128(out.data.size()) < want; ++i) {
         const u128 n = i + 1 == nb && last ? last : bs;
         std::string plain(std::size_t(n), '\0');
         uLongf got = uLongf(n);
@@ -959,7 +1017,7 @@ class Vtp {
     const std::uint64_t nc = nc_text.empty() ? 1 : number(nc_text, a.at, what + " NumberOfComponents");
     if (nc < 1 || nc > 4096) fail(a.at, what + ": " + nc_text + " components");
     const u128 values = u128(tuples) * nc;
-    const Block b = block(a, false);
+    const Block b = block(a, 0);
     const u128 have = b.ascii ? b.length : b.length / ws;
     if (have < values)
       fail(a.at, what + ": " + std::to_string(std::uint64_t(values)) + " values are needed but the array holds " +
@@ -972,7 +1030,7 @@ class Vtp {
     const unsigned ws = word_size(type);
     const bool is_signed = type[0] == 'I';
     if (ws == 0 || type[0] == 'F') fail(a.at, "cell offsets of type '" + type + "'");
-    const Block b = block(a, true);
+    const Block b = block(a, u128(n) * ws);  // n values' bytes (in ASCII, at least n words)
     std::vector<long long> out(n);
     for (std::size_t i = 0; i < n; ++i) {
       if (b.ascii) {

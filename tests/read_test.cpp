@@ -1243,6 +1243,114 @@ TEST(LargeInput, polygonOf200kVerticesNamingOneTwiceIsDropped) {
       << m.report.messages[0];
 }
 
+// ---------------------------------------------------------------- hostile .vtp
+
+// The standard base64 of `bytes` (padded with '=').
+std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      v = v << 8 | (i + k < bytes.size() ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k)
+      out += k <= bytes.size() - i ? digits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+// A UInt32 block header (little-endian) saying `n` bytes.
+std::string u32(std::uint32_t n) {
+  std::string s(4, '\0');
+  for (int k = 0; k < 4; ++k) s[std::size_t(k)] = char(n >> (8 * k) & 0xff);
+  return s;
+}
+// A .vtp of one piece of one point (its Points array appended at offset 0, on line 5), then
+// `rest` (PointData arrays, line 7 on) and the appended data `appended` in `encoding`.
+std::string one_point_vtp(const std::string& rest, const std::string& encoding,
+                          const std::string& appended) {
+  return "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt32\">\n"
+         "<PolyData>\n<Piece NumberOfPoints=\"1\">\n"
+         "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/></Points>\n"
+         "<PointData>\n" + rest + "</PointData>\n</Piece>\n</PolyData>\n"
+         "<AppendedData encoding=\"" + encoding + "\">_" + appended + "\n</AppendedData>\n</VTKFile>\n";
+}
+// `k` one-value PointData arrays at offset 0, each on its own line, then one whose offset is
+// past the appended data: the check gets through every one of the k, then refuses the file at
+// line 7 + k, before VTK reads it.
+std::string arrays_then_one_past(std::size_t k) {
+  std::string s;
+  for (std::size_t i = 0; i < k; ++i)
+    s += "<DataArray type=\"Float32\" Name=\"a" + std::to_string(i) + "\" format=\"appended\" offset=\"0\"/>\n";
+  return s + "<DataArray type=\"Float32\" Name=\"past\" format=\"appended\" offset=\"999999999\"/>\n";
+}
+void expect_past_the_appended_data(const std::string& path, std::size_t k) {
+  const std::optional<InputError> e = read_error(path);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->place(), "line " + std::to_string(7 + k)) << e->what();
+  EXPECT_EQ(e->cause(), "PointData past: offset 999999999 is past the appended data") << e->what();
+}
+
+// Each array's block of appended base64 data was decoded from its offset to the end of the
+// appended data: K arrays over L bytes cost K x L (1500 over 4 MB: 34 s). 3000 arrays over
+// 4 MB, each holding its one value in the same block, are checked in milliseconds now, and
+// would take over a minute, far past the TIMEOUT of LargeInput.*, if it came back.
+TEST(LargeInput, manyArraysSharingOneBase64BlockAreCheckedOnce) {
+  ScratchDir dir;
+  const std::size_t k = 3000, l = 4'000'000;
+  const std::string path = dir.file("shared_base64.vtp");
+  write_text(path, one_point_vtp(arrays_then_one_past(k), "base64", base64(u32(l) + std::string(l, '\0'))));
+  expect_past_the_appended_data(path, k);
+}
+
+// The same with raw appended data, which was copied whole for each array (2000 arrays over
+// 10 MB: 1.5 s); 100000 arrays over 8 MB would take about a minute.
+TEST(LargeInput, manyArraysSharingOneRawBlockAreNotCopied) {
+  ScratchDir dir;
+  const std::size_t k = 100'000, l = 8'000'000;
+  const std::string path = dir.file("shared_raw.vtp");
+  write_text(path, one_point_vtp(arrays_then_one_past(k), "raw", u32(l) + std::string(l, '\0')));
+  expect_past_the_appended_data(path, k);
+}
+
+// What an appended base64 block holds, now counted instead of decoded: up to the first
+// character that is not base64 ('=' padding, '<', a space, which VTK's stream does not skip in
+// appended data), 3 bytes a whole quad and 1 or 2 for a padded one. The Points array needs 12
+// bytes; each block's header says `says`.
+TEST(HostileVtp, appendedBase64BlockHoldsWhatItsCharactersDecodeTo) {
+  struct Case {
+    std::uint32_t says;
+    std::string data;  // after the header, before encoding
+    std::string cause;  // "" : the check passes (and the mesh of one point has no faces)
+    std::size_t space_at = std::string::npos;  // a space put into the encoded text here
+  };
+  const std::string bytes12(12, '\x01');
+  const Case cases[] = {
+      {12, bytes12, ""},
+      {13, bytes12, "Points: its header says 13 bytes but the base64 data holds 12"},  // "==" after 12
+      {14, bytes12.substr(0, 11), "Points: its header says 14 bytes but the base64 data holds 11"},  // no padding
+      {14, bytes12.substr(0, 10), "Points: its header says 14 bytes but the base64 data holds 10"},  // "="
+      {14, bytes12.substr(0, 9), "Points: its header says 14 bytes but the base64 data holds 9"},  // "=="
+      {12, bytes12, "Points: its header says 12 bytes but the base64 data holds 5", 12},
+      {12, bytes12, "Points: its header needs 4 bytes", 2},
+  };
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    std::string text = base64(u32(c.says) + c.data);
+    if (c.space_at != std::string::npos) text.insert(c.space_at, " ");
+    const std::string path = dir.file("block.vtp");
+    write_text(path, one_point_vtp("", "base64", text));
+    const std::optional<InputError> e = read_error(path);
+    ASSERT_TRUE(e.has_value()) << text;
+    if (c.cause.empty()) {
+      EXPECT_EQ(e->cause(), "no faces: the mesh is empty") << text << ": " << e->what();
+    } else {
+      EXPECT_EQ(e->place(), "line 5") << text << ": " << e->what();
+      EXPECT_EQ(e->cause(), c.cause) << text << ": " << e->what();
+    }
+  }
+}
+
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
 // that appears again later (1 here, though 2 is the first to be met a second time).
 TEST(FaceRules, aFaceNamingVerticesTwiceNamesTheFirstOneThatRecurs) {
