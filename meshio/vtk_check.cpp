@@ -31,15 +31,23 @@ bool starts(const std::string& s, const char* prefix) {
   return s.compare(0, std::strlen(prefix), prefix) == 0;
 }
 
-// Memory: VTK's arrays (at most 8 bytes a value, held twice while they are converted) and the
-// mesh meshlit builds (about 120 bytes a vertex and 400 a face, builder.cpp).
-void check_memory(const std::string& path, u128 values, u128 points, u128 faces) {
-  const u128 need = 16 * values + 120 * points + 400 * faces;
+// Memory: VTK's arrays (at most 8 bytes a value, held twice while they are converted), the
+// mesh meshlit builds (about 120 bytes a vertex and 400 a face, builder.cpp) and, for XML, the
+// element tree VTK's parser keeps: 2.4 to 2.8 KB an element measured (vtkXMLDataElement),
+// even for "<a/>", so that 100000 one-array pieces (10 MB) take 800 MB in VTK.
+void check_memory(const std::string& path, u128 values, u128 points, u128 faces,
+                  u128 xml_elements = 0) {
+  const u128 need = 16 * values + 120 * points + 400 * faces + 4096 * xml_elements;
   const std::size_t have = available_memory();
   if (have > 0 && need > u128(0.8 * double(have)))
     throw InputError(path, "",
-                     "reading its " + std::to_string(std::uint64_t(points)) + " points and " +
-                         std::to_string(std::uint64_t(faces)) + " cells needs about " +
+                     "reading its " + std::to_string(std::uint64_t(points)) + " points" +
+                         (xml_elements ? ", " : " and ") + std::to_string(std::uint64_t(faces)) +
+                         " cells" +
+                         (xml_elements ? " and " + std::to_string(std::uint64_t(xml_elements)) +
+                                             " XML elements"
+                                       : std::string()) +
+                         " needs about " +
                          std::to_string(std::uint64_t(need >> 20)) + " MiB; " +
                          std::to_string(have >> 20) + " MiB are available");
 }
@@ -594,7 +602,7 @@ class Legacy {
 struct XmlArray {
   std::map<std::string, std::string> attr;
   std::string section;  // the parent element: Points, PointData, CellData, Polys, ...
-  std::size_t piece = 0, at = 0;
+  std::size_t at = 0;
   std::string text;     // inline character data (child elements left out)
 };
 
@@ -621,9 +629,15 @@ class Vtp {
       Piece& pc = pieces_[p];
       points += pc.points;
       faces += pc.cells[3] + pc.cells[2];
+      // The piece's arrays: scan() appends them in file order, so each piece's are the run
+      // from its first to the next piece's first. (Looking through all of arrays_ for every
+      // piece made pieces x arrays: 100000 one-array pieces took 38 s.)
+      const std::size_t first = pc.first_array,
+                        last = p + 1 < pieces_.size() ? pieces_[p + 1].first_array : arrays_.size();
       auto find = [&](const std::string& section, const char* name) -> const XmlArray* {
-        for (const XmlArray& a : arrays_)
-          if (a.piece == p && a.section == section && (!name || attr(a, "Name") == name)) return &a;
+        for (std::size_t i = first; i < last; ++i)
+          if (arrays_[i].section == section && (!name || attr(arrays_[i], "Name") == name))
+            return &arrays_[i];
         return nullptr;
       };
       if (pc.points > 0) {
@@ -652,21 +666,22 @@ class Vtp {
         }
         values += need(*conn, std::uint64_t(prev), std::string(kCells[c]) + " connectivity");
       }
-      for (const XmlArray& a : arrays_) {
-        if (a.piece != p) continue;
+      for (std::size_t i = first; i < last; ++i) {
+        const XmlArray& a = arrays_[i];
         if (a.section == "PointData") values += need(a, pc.points, "PointData " + attr(a, "Name"));
         if (a.section == "CellData")
           values += need(a, pc.cells[0] + pc.cells[1] + pc.cells[2] + pc.cells[3],
                          "CellData " + attr(a, "Name"));
       }
     }
-    check_memory(path_, values, points, faces);
+    check_memory(path_, values, points, faces, elements_);
   }
 
  private:
   struct Piece {
     std::uint64_t points = 0, cells[4] = {0, 0, 0, 0};
     std::size_t at = 0;
+    std::size_t first_array = 0;  // its arrays are arrays_[first_array] to the next piece's
   };
   const std::string& s_;
   const std::string& path_;
@@ -676,6 +691,7 @@ class Vtp {
   std::string compressor_;
   std::vector<Piece> pieces_;
   std::vector<XmlArray> arrays_;
+  std::uint64_t elements_ = 0;  // every element before the appended data, as VTK's parser keeps them
   std::size_t appended_ = std::string::npos, appended_end_ = 0;
   bool appended_base64_ = false;
 
@@ -745,6 +761,7 @@ class Vtp {
         i = end + 1;
       }
       const bool empty = s_[gt - 1] == '/';
+      ++elements_;
       const std::string parent = open.empty() ? std::string() : open.back();
       if (name == "VTKFile" && !root_seen_) {
         root_ = attrs;
@@ -752,6 +769,7 @@ class Vtp {
       } else if (name == "Piece") {
         Piece pc;
         pc.at = lt;
+        pc.first_array = arrays_.size();
         static const char* kCounts[5] = {"NumberOfPoints", "NumberOfVerts", "NumberOfLines",
                                          "NumberOfStrips", "NumberOfPolys"};
         for (int k = 0; k < 5; ++k) {
@@ -766,7 +784,6 @@ class Vtp {
         XmlArray a;
         a.attr = attrs;
         a.section = parent;
-        a.piece = pieces_.size() - 1;
         a.at = lt;
         arrays_.push_back(a);
       } else if (name == "AppendedData") {

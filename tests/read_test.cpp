@@ -1313,6 +1313,27 @@ TEST(LargeInput, manyArraysSharingOneRawBlockAreNotCopied) {
   expect_past_the_appended_data(path, k);
 }
 
+// Each piece looked through every array of the file for its own: pieces x arrays (100000
+// pieces of one array each, 10 MB: 38 s). Linear now: the same 100000 pieces, then one that
+// is refused (a point but no Points), are checked in a fraction of a second, before VTK reads
+// any of them; pieces x arrays again would take over half a minute, past the TIMEOUT.
+TEST(LargeInput, manyPiecesAreEachCheckedAgainstTheirOwnArrays) {
+  ScratchDir dir;
+  const std::size_t n = 100'000;
+  std::string s =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+      "<PolyData>\n";
+  for (std::size_t i = 0; i < n; ++i)
+    s += "<Piece NumberOfPoints=\"0\"><PointData><DataArray type=\"Float32\" Name=\"x\"></DataArray></PointData></Piece>\n";
+  s += "<Piece NumberOfPoints=\"1\"></Piece>\n</PolyData>\n</VTKFile>\n";
+  const std::string path = dir.file("pieces.vtp");
+  write_text(path, s);
+  const std::optional<InputError> e = read_error(path);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->place(), "line " + std::to_string(4 + n)) << e->what();
+  EXPECT_EQ(e->cause(), "the piece has 1 points but no Points array") << e->what();
+}
+
 // What an appended base64 block holds, now counted instead of decoded: up to the first
 // character that is not base64 ('=' padding, '<', a space, which VTK's stream does not skip in
 // appended data), 3 bytes a whole quad and 1 or 2 for a padded one. The Points array needs 12
