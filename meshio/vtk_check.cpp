@@ -748,8 +748,11 @@ class Vtp {
       std::map<std::string, std::string> attrs;
       while (i < gt) {
         while (i < gt && (std::isspace(static_cast<unsigned char>(s_[i])) || s_[i] == '/')) ++i;
-        const std::size_t eq = s_.find('=', i);
-        if (i >= gt || eq == std::string::npos || eq > gt) break;
+        // The '=' is looked for in this tag only: looked for in the rest of the file, every
+        // tag without one ("<a/>", "</Piece>" is not one) cost the rest of the file.
+        if (i >= gt) break;
+        const std::size_t eq = std::size_t(std::find(s_.begin() + i, s_.begin() + gt, '=') - s_.begin());
+        if (eq == gt) break;
         std::string key = s_.substr(i, eq - i);
         while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
         std::size_t q = eq + 1;

@@ -1334,6 +1334,24 @@ TEST(LargeInput, manyPiecesAreEachCheckedAgainstTheirOwnArrays) {
   EXPECT_EQ(e->cause(), "the piece has 1 points but no Points array") << e->what();
 }
 
+// A tag with no '=' in it had its '=' looked for in the rest of the file: 500000 "<a/>" took
+// 6 s. 2000000 of them (8 MB) in a piece that is then refused (a point but no Points) are
+// scanned in a fraction of a second; quadratic again, they would take over a minute.
+TEST(LargeInput, manyTagsWithoutAttributesAreScannedOnce) {
+  ScratchDir dir;
+  std::string s =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+      "<PolyData>\n<Piece NumberOfPoints=\"1\">\n";
+  for (std::size_t i = 0; i < 2'000'000; ++i) s += "<a/>";
+  s += "\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  const std::string path = dir.file("tags.vtp");
+  write_text(path, s);
+  const std::optional<InputError> e = read_error(path);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->place(), "line 4") << e->what();
+  EXPECT_EQ(e->cause(), "the piece has 1 points but no Points array") << e->what();
+}
+
 // What an appended base64 block holds, now counted instead of decoded: up to the first
 // character that is not base64 ('=' padding, '<', a space, which VTK's stream does not skip in
 // appended data), 3 bytes a whole quad and 1 or 2 for a padded one. The Points array needs 12
