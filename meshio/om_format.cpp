@@ -183,12 +183,41 @@ void read_om_bytes(const std::string& bytes, MeshBuilder& b) {
   bound(nv, 12, "vertices");
   bound(nf, halfedges ? 1 : 3, "faces");
   if (halfedges) bound(ne, 6, "edges");
+  // The memory check, before anything per vertex or per face is allocated here: a count the
+  // bytes can hold may still be more than the machine can.
+  b.reserve(nv, nf);
 
   std::vector<Vec3d> points;
   bool have_points = false, have_halfedges = false, have_faces = false;
   std::vector<std::int64_t> next, to, face;  // per halfedge
   std::vector<std::int64_t> face_halfedge;   // per face (2.x)
-  std::vector<std::vector<std::uint32_t>> face_vertices;  // per face (1.x)
+  // 1.x: the faces' vertex indices are not kept but read again from the file when the faces
+  // are built (where their chunk starts, and the indices' width). Kept as one vector a face,
+  // they took 19.5 times the file (60 MB, 20M one-byte-index faces: 1.17 GB) before the
+  // memory check; read twice, they take nothing.
+  std::size_t faces_at = 0;
+  unsigned faces_width = 0;
+  // One 1.x face from `from` into `idx`, its indices checked against the vertex count.
+  auto read_face = [&](Bytes& from, std::size_t f, unsigned width,
+                       std::vector<std::uint32_t>& idx) {
+    std::uint64_t n = mesh_type == 'T' ? 3 : 4;
+    if (mesh_type == 'P') {
+      from.need(2, "face " + std::to_string(f) + "'s vertex count");
+      n = from.uint(2);
+    }
+    from.need(n * width,
+              "face " + std::to_string(f) + "'s " + std::to_string(n) + " vertex indices");
+    idx.resize(n);
+    for (std::uint32_t& v : idx) {
+      const std::uint64_t i = from.uint(width);
+      if (i >= nv)
+        from.fail("face " + std::to_string(f), "face refers to vertex " + std::to_string(i) +
+                                                 " but the file has " + std::to_string(nv) +
+                                                 " vertices");
+      v = static_cast<std::uint32_t>(i);
+    }
+  };
+  std::vector<std::uint32_t> idx;
 
   while (in.left() > 0) {
     const std::size_t at = in.pos();
@@ -296,25 +325,9 @@ void read_om_bytes(const std::string& bytes, MeshBuilder& b) {
                           " is not one of the file's " + std::to_string(nh) + " halfedges");
           }
         } else {
-          face_vertices.resize(count);
-          for (std::uint64_t f = 0; f < count; ++f) {
-            std::uint64_t n = mesh_type == 'T' ? 3 : 4;
-            if (mesh_type == 'P') {
-              in.need(2, "face " + std::to_string(f) + "'s vertex count");
-              n = in.uint(2);
-            }
-            in.need(n * int_width, "face " + std::to_string(f) + "'s " + std::to_string(n) +
-                                       " vertex indices");
-            face_vertices[f].resize(n);
-            for (std::uint32_t& v : face_vertices[f]) {
-              const std::uint64_t i = in.uint(int_width);
-              if (i >= nv)
-                in.fail("face " + std::to_string(f), "face refers to vertex " + std::to_string(i) +
-                                                         " but the file has " + std::to_string(nv) +
-                                                         " vertices");
-              v = static_cast<std::uint32_t>(i);
-            }
-          }
+          faces_at = in.pos();
+          faces_width = int_width;
+          for (std::uint64_t f = 0; f < count; ++f) read_face(in, f, int_width, idx);
         }
         have_faces = true;
         continue;
@@ -345,10 +358,10 @@ void read_om_bytes(const std::string& bytes, MeshBuilder& b) {
   if (nf > 0 && halfedges && !have_halfedges)
     in.fail("", "the file's faces refer to halfedges but it has no halfedge topology");
 
-  b.reserve(nv, nf);
   for (std::size_t i = 0; i < points.size(); ++i)
     b.add_vertex(points[i][0], points[i][1], points[i][2], Place{0, i, "vertex"});
-  std::vector<std::uint32_t> idx;
+  Bytes again(bytes, b.path());  // 1.x: the face chunk, read again
+  again.skip(faces_at);
   std::vector<char> seen(halfedges ? nh : 0, 0);
   for (std::size_t f = 0; f < nf; ++f) {
     const Place place{0, f, "face"};
@@ -378,7 +391,8 @@ void read_om_bytes(const std::string& bytes, MeshBuilder& b) {
       } while (he != start);
       b.add_face(idx.data(), idx.size(), place);
     } else {
-      b.add_face(face_vertices[f].data(), face_vertices[f].size(), place);
+      read_face(again, f, faces_width, idx);
+      b.add_face(idx.data(), idx.size(), place);
     }
   }
   b.finish();

@@ -14,6 +14,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>  // before any mesh type, as OpenMesh asks
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
@@ -1388,6 +1389,61 @@ TEST(HostileVtp, appendedBase64BlockHoldsWhatItsCharactersDecodeTo) {
       EXPECT_EQ(e->cause(), c.cause) << text << ": " << e->what();
     }
   }
+}
+
+// ---------------------------------------------------------------- hostile .om
+
+// A version 1.0 'T' .om file: 3 vertices, then `faces` triangles of one-byte indices (0 0 0).
+std::string om_v1_triangles(std::uint32_t declared, std::size_t faces) {
+  std::string s = "OMT";
+  s += char(1 << 5);  // version 1.0
+  for (std::uint32_t v : {3u, declared, 0u}) s += u32(v);
+  s += '\0';
+  s += char((1 << 10 | 2 << 11) >> 8);  // vertex positions: 3 floats (chunk header 0x1400)
+  for (int k = 0; k < 9; ++k) s += u32(k == 3 || k == 7 ? 0x3f800000u : 0u);  // 0 0 0, 1 0 0, 0 1 0
+  s += char(2 << 2 | 7 << 5);  // face topology, 8-bit indices (chunk header 0x00e8)
+  s += '\0';
+  return s + std::string(3 * faces, '\0');
+}
+
+std::size_t peak_rss_bytes() {
+  struct rusage u {};
+  ::getrusage(RUSAGE_SELF, &u);
+  return std::size_t(u.ru_maxrss) * 1024;
+}
+
+// A 1.x file's faces were each read into a vector of their own before the memory check: a
+// 60 MB file of 20M one-byte-index faces took 1.17 GB (19.5 times the file) before its error.
+// They are read again from the file when the faces are built now, after the check. 1M faces
+// (3 MB) raise the peak by little more than the file read (by 56 MB before).
+TEST(HostileOm, version1FacesTakeNoMemoryOfTheirOwn) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the sanitizer's allocator changes what the peak measures";
+#endif
+  ScratchDir dir;
+  const std::size_t n = 1'000'000;
+  const std::string path = dir.file("faces.om");
+  {
+    const std::string bytes = om_v1_triangles(std::uint32_t(n), n);
+    write_text(path, bytes);
+  }
+  const std::size_t before = peak_rss_bytes();
+  const std::optional<InputError> e = read_error(path);  // every face names vertex 0 thrice
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->cause(), "no usable face among the file's 1000000") << e->what();
+  const std::size_t rose = peak_rss_bytes() - before;
+  EXPECT_LT(rose, 5 * 3 * n) << "the peak rose by " << rose << " bytes, more than 5 times the file";
+}
+
+// A face count the bytes cannot hold is refused at the header, before anything is allocated.
+TEST(HostileOm, version1FaceCountBeyondTheBytesIsRefusedAtTheHeader) {
+  ScratchDir dir;
+  const std::string path = dir.file("count.om");
+  write_text(path, om_v1_triangles(1'000'000'000u, 2));
+  const std::optional<InputError> e = read_error(path);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->what(), path + ":header: declares 1000000000 faces, which need at least "
+                              "3000000000 bytes, but the file has 46 after its header");
 }
 
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
