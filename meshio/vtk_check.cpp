@@ -31,15 +31,23 @@ bool starts(const std::string& s, const char* prefix) {
   return s.compare(0, std::strlen(prefix), prefix) == 0;
 }
 
-// Memory: VTK's arrays (at most 8 bytes a value, held twice while they are converted) and the
-// mesh meshlit builds (about 120 bytes a vertex and 400 a face, builder.cpp).
-void check_memory(const std::string& path, u128 values, u128 points, u128 faces) {
-  const u128 need = 16 * values + 120 * points + 400 * faces;
+// Memory: VTK's arrays (at most 8 bytes a value, held twice while they are converted), the
+// mesh meshlit builds (about 120 bytes a vertex and 400 a face, builder.cpp) and, for XML, the
+// element tree VTK's parser keeps: 2.4 to 2.8 KB an element measured (vtkXMLDataElement),
+// even for "<a/>", so that 100000 one-array pieces (10 MB) take 800 MB in VTK.
+void check_memory(const std::string& path, u128 values, u128 points, u128 faces,
+                  u128 xml_elements = 0) {
+  const u128 need = 16 * values + 120 * points + 400 * faces + 4096 * xml_elements;
   const std::size_t have = available_memory();
   if (have > 0 && need > u128(0.8 * double(have)))
     throw InputError(path, "",
-                     "reading its " + std::to_string(std::uint64_t(points)) + " points and " +
-                         std::to_string(std::uint64_t(faces)) + " cells needs about " +
+                     "reading its " + std::to_string(std::uint64_t(points)) + " points" +
+                         (xml_elements ? ", " : " and ") + std::to_string(std::uint64_t(faces)) +
+                         " cells" +
+                         (xml_elements ? " and " + std::to_string(std::uint64_t(xml_elements)) +
+                                             " XML elements"
+                                       : std::string()) +
+                         " needs about " +
                          std::to_string(std::uint64_t(need >> 20)) + " MiB; " +
                          std::to_string(have >> 20) + " MiB are available");
 }
@@ -594,7 +602,7 @@ class Legacy {
 struct XmlArray {
   std::map<std::string, std::string> attr;
   std::string section;  // the parent element: Points, PointData, CellData, Polys, ...
-  std::size_t piece = 0, at = 0;
+  std::size_t at = 0;
   std::string text;     // inline character data (child elements left out)
 };
 
@@ -605,6 +613,7 @@ class Vtp {
   void run() {
     scan();
     if (!root_seen_) return;  // not a VTKFile: VTK's own error says so
+    if (appended_base64_ && appended_ != std::string::npos) index_stops();
     const std::string order = root_.count("byte_order") ? root_["byte_order"] : "LittleEndian";
     big_endian_ = order == "BigEndian";
     const std::string ht = root_.count("header_type") ? root_["header_type"] : "UInt32";
@@ -620,9 +629,15 @@ class Vtp {
       Piece& pc = pieces_[p];
       points += pc.points;
       faces += pc.cells[3] + pc.cells[2];
+      // The piece's arrays: scan() appends them in file order, so each piece's are the run
+      // from its first to the next piece's first. (Looking through all of arrays_ for every
+      // piece made pieces x arrays: 100000 one-array pieces took 38 s.)
+      const std::size_t first = pc.first_array,
+                        last = p + 1 < pieces_.size() ? pieces_[p + 1].first_array : arrays_.size();
       auto find = [&](const std::string& section, const char* name) -> const XmlArray* {
-        for (const XmlArray& a : arrays_)
-          if (a.piece == p && a.section == section && (!name || attr(a, "Name") == name)) return &a;
+        for (std::size_t i = first; i < last; ++i)
+          if (arrays_[i].section == section && (!name || attr(arrays_[i], "Name") == name))
+            return &arrays_[i];
         return nullptr;
       };
       if (pc.points > 0) {
@@ -651,21 +666,22 @@ class Vtp {
         }
         values += need(*conn, std::uint64_t(prev), std::string(kCells[c]) + " connectivity");
       }
-      for (const XmlArray& a : arrays_) {
-        if (a.piece != p) continue;
+      for (std::size_t i = first; i < last; ++i) {
+        const XmlArray& a = arrays_[i];
         if (a.section == "PointData") values += need(a, pc.points, "PointData " + attr(a, "Name"));
         if (a.section == "CellData")
           values += need(a, pc.cells[0] + pc.cells[1] + pc.cells[2] + pc.cells[3],
                          "CellData " + attr(a, "Name"));
       }
     }
-    check_memory(path_, values, points, faces);
+    check_memory(path_, values, points, faces, elements_);
   }
 
  private:
   struct Piece {
     std::uint64_t points = 0, cells[4] = {0, 0, 0, 0};
     std::size_t at = 0;
+    std::size_t first_array = 0;  // its arrays are arrays_[first_array] to the next piece's
   };
   const std::string& s_;
   const std::string& path_;
@@ -675,6 +691,7 @@ class Vtp {
   std::string compressor_;
   std::vector<Piece> pieces_;
   std::vector<XmlArray> arrays_;
+  std::uint64_t elements_ = 0;  // every element before the appended data, as VTK's parser keeps them
   std::size_t appended_ = std::string::npos, appended_end_ = 0;
   bool appended_base64_ = false;
 
@@ -731,8 +748,11 @@ class Vtp {
       std::map<std::string, std::string> attrs;
       while (i < gt) {
         while (i < gt && (std::isspace(static_cast<unsigned char>(s_[i])) || s_[i] == '/')) ++i;
-        const std::size_t eq = s_.find('=', i);
-        if (i >= gt || eq == std::string::npos || eq > gt) break;
+        // The '=' is looked for in this tag only: looked for in the rest of the file, every
+        // tag without one ("<a/>", "</Piece>" is not one) cost the rest of the file.
+        if (i >= gt) break;
+        const std::size_t eq = std::size_t(std::find(s_.begin() + i, s_.begin() + gt, '=') - s_.begin());
+        if (eq == gt) break;
         std::string key = s_.substr(i, eq - i);
         while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
         std::size_t q = eq + 1;
@@ -744,6 +764,7 @@ class Vtp {
         i = end + 1;
       }
       const bool empty = s_[gt - 1] == '/';
+      ++elements_;
       const std::string parent = open.empty() ? std::string() : open.back();
       if (name == "VTKFile" && !root_seen_) {
         root_ = attrs;
@@ -751,6 +772,7 @@ class Vtp {
       } else if (name == "Piece") {
         Piece pc;
         pc.at = lt;
+        pc.first_array = arrays_.size();
         static const char* kCounts[5] = {"NumberOfPoints", "NumberOfVerts", "NumberOfLines",
                                          "NumberOfStrips", "NumberOfPolys"};
         for (int k = 0; k < 5; ++k) {
@@ -765,7 +787,6 @@ class Vtp {
         XmlArray a;
         a.attr = attrs;
         a.section = parent;
-        a.piece = pieces_.size() - 1;
         a.at = lt;
         arrays_.push_back(a);
       } else if (name == "AppendedData") {
@@ -791,14 +812,18 @@ class Vtp {
     if (c == '/') return 63;
     return -1;
   }
-  // Decodes the base64 text `t` from `pos` (whitespace skipped) as one stream of `max_bytes`
-  // bytes at most (quads are decoded until the stream's padding or `max_bytes`).
-  static std::string decode(const std::string& t, std::size_t& pos, u128 max_bytes) {
+  // Decodes the base64 text `t` from `pos` as one stream of `max_bytes` bytes at most (quads
+  // are decoded until the stream's padding, a character that is not base64, or `max_bytes`).
+  // Whitespace is skipped in an array's inline text (`skip_space`), not in appended data:
+  // VTK's stream (vtkBase64InputStream) reads appended data four characters at a time and
+  // takes a space there for the end of the data, as base64_bytes_from does.
+  static std::string decode(const std::string& t, std::size_t& pos, u128 max_bytes,
+                            bool skip_space) {
     std::string out;
     int quad[4], n = 0;
     while (pos < t.size() && u128(out.size()) < max_bytes) {
       const char c = t[pos++];
-      if (std::isspace(static_cast<unsigned char>(c))) continue;
+      if (skip_space && std::isspace(static_cast<unsigned char>(c))) continue;
       quad[n++] = c == '=' ? -2 : b64(c);
       if (n < 4) continue;
       n = 0;
@@ -813,6 +838,41 @@ class Vtp {
     }
     return out;
   }
+
+  // Appended base64 data is one text which every array's offset points into, and any number of
+  // arrays may point at the same bytes. What decode() gets from a position there is fixed by the
+  // first character from it on that is not a base64 digit (padding, the '<' of
+  // </AppendedData>, a space, anything else), so a block's length is checked against that
+  // instead of by decoding the block: stops_[k] is the first such character at or after
+  // appended_ + 64 k, made in one pass, and finding it from any position takes at most 64
+  // steps. (Decoding each array's block whole cost K x L for K arrays over L bytes: 34 s for
+  // 1500 arrays over 4 MB.)
+  std::vector<std::size_t> stops_;
+  static bool stop(char c) { return b64(c) < 0; }
+  void index_stops() {
+    stops_.assign((s_.size() - appended_) / 64 + 1, s_.size());
+    std::size_t next = s_.size();
+    for (std::size_t i = s_.size(); i-- > appended_;) {
+      if (stop(s_[i])) next = i;
+      if ((i - appended_) % 64 == 0) stops_[(i - appended_) / 64] = next;
+    }
+  }
+  std::size_t stop_from(std::size_t p) const {
+    const std::size_t k = (p - appended_ + 63) / 64;  // the first entry at or after p
+    const std::size_t boundary = std::min(appended_ + 64 * k, s_.size());
+    for (std::size_t i = p; i < boundary; ++i)
+      if (stop(s_[i])) return i;
+    return k < stops_.size() ? stops_[k] : s_.size();
+  }
+  // The bytes decode(s_, p, any, false) gives: 3 for each whole quad before the stop, and 1 or
+  // 2 more when the stop is the third or fourth character of a quad the file completes.
+  u128 base64_bytes_from(std::size_t p) const {
+    const std::size_t t = stop_from(p), j = (t - p) % 4;
+    u128 bytes = u128(t - p) / 4 * 3;
+    if (j >= 2 && t < s_.size() && s_.size() - t > 3 - j) bytes += j - 1;
+    return bytes;
+  }
+
   std::uint64_t word(const std::string& b, std::size_t at, unsigned n) const {
     std::uint64_t v = 0;
     for (unsigned i = 0; i < n; ++i) {
@@ -830,15 +890,17 @@ class Vtp {
     return 0;
   }
 
-  // The array's data, decompressed (only for what is decoded: offsets), or just its length in
-  // bytes: the header's sizes must be backed by the bytes present.
+  // The array's length in bytes (words in ASCII), and the first `want` bytes (words) of its
+  // data, decompressed (only for what is decoded: offsets); the header's sizes must be backed
+  // by the bytes present. Only what is wanted is copied or decoded: arrays may share one block
+  // of appended data (see stops_), and each copying or decoding it whole made K x L.
   struct Block {
     u128 length = 0;     // bytes of data, uncompressed
-    std::string data;    // when asked for
+    std::string data;    // the first `want` bytes
     bool ascii = false;
-    std::vector<std::string> words;  // ascii
+    std::vector<std::string> words;  // ascii: the first `want` words
   };
-  Block block(const XmlArray& a, bool want_data) const {
+  Block block(const XmlArray& a, u128 want) const {
     Block out;
     const std::string format = attr(a, "format");
     const std::string what = attr(a, "Name").empty() ? a.section : a.section + " " + attr(a, "Name");
@@ -851,7 +913,7 @@ class Vtp {
         const std::size_t b = i;
         while (i < t.size() && !std::isspace(static_cast<unsigned char>(t[i]))) ++i;
         if (i > b) {
-          if (want_data) out.words.push_back(t.substr(b, i - b));
+          if (out.length < want) out.words.push_back(t.substr(b, i - b));
           ++out.length;
         }
       }
@@ -873,36 +935,48 @@ class Vtp {
     }
     const unsigned hs = header_size_;
     const std::size_t end = appended ? appended_end_ : src->size();
+    // That `n` bytes of `part` are there from pos (bytes base64 holds from it, or bytes left).
+    auto need_bytes = [&](u128 n, u128 held, const char* part) {
+      if (n > held)
+        fail(a.at, what + ": its " + part + " needs " + std::to_string(std::uint64_t(n)) +
+                       (base64 ? " bytes but the base64 data holds " : " bytes but only ") +
+                       std::to_string(std::uint64_t(held)) + (base64 ? "" : " are left"));
+    };
     auto take = [&](u128 n, const char* part) -> std::string {
       if (base64) {
-        std::string d = decode(*src, pos, n);
-        if (u128(d.size()) < n)
-          fail(a.at, what + ": its " + part + " needs " + std::to_string(std::uint64_t(n)) +
-                         " bytes but the base64 data holds " + std::to_string(d.size()));
+        std::string d = decode(*src, pos, n, !appended);
+        need_bytes(n, d.size(), part);
         return d;
       }
-      if (n > end - pos)
-        fail(a.at, what + ": its " + part + " needs " + std::to_string(std::uint64_t(n)) +
-                       " bytes but only " + std::to_string(end - pos) + " are left");
+      need_bytes(n, end - pos, part);
       std::string d = src->substr(pos, std::size_t(n));
       pos += std::size_t(n);
       return d;
     };
+    // The same check without copying or decoding, for the data of an appended array (its last
+    // part: pos is not moved on). Inline, the array's own text is decoded: linear in the file.
+    auto present = [&](u128 n, const char* part) {
+      if (base64 && !appended) (void)take(n, part);
+      else need_bytes(n, base64 ? base64_bytes_from(pos) : end - pos, part);
+    };
     if (compressor_.empty()) {
       if (base64) {
-        // One base64 stream: the header, then the data.
-        std::string d = decode(*src, pos, u128(end) * 3);
-        if (d.size() < hs) fail(a.at, what + ": its header needs " + std::to_string(hs) + " bytes");
+        // One base64 stream: the header, then the data; appended, only the header and the
+        // bytes wanted are decoded, and the length is checked against base64_bytes_from.
+        const std::size_t start = pos;
+        const std::string d = decode(*src, pos, appended ? hs + want : u128(end) * 3, !appended);
+        const u128 held = appended ? base64_bytes_from(start) : d.size();
+        if (held < hs) fail(a.at, what + ": its header needs " + std::to_string(hs) + " bytes");
         out.length = word(d, 0, hs);
-        if (out.length > d.size() - hs)
+        if (out.length > held - hs)
           fail(a.at, what + ": its header says " + std::to_string(std::uint64_t(out.length)) +
-                         " bytes but the base64 data holds " + std::to_string(d.size() - hs));
-        if (want_data) out.data = d.substr(hs, std::size_t(out.length));
+                         " bytes but the base64 data holds " + std::to_string(std::uint64_t(held - hs)));
+        if (want) out.data = d.substr(hs, std::size_t(std::min(out.length, want)));
       } else {
         const std::string h = take(hs, "header");
         out.length = word(h, 0, hs);
-        const std::string d = take(out.length, "data");
-        if (want_data) out.data = d;
+        need_bytes(out.length, end - pos, "data");
+        if (want) out.data = src->substr(pos, std::size_t(std::min(out.length, want)));
       }
       return out;
     }
@@ -912,7 +986,7 @@ class Vtp {
     std::string h;
     if (base64) {
       std::size_t probe = pos;
-      const std::string first = decode(*src, probe, 3 * hs);
+      const std::string first = decode(*src, probe, 3 * hs, !appended);
       if (first.size() < 3 * hs) fail(a.at, what + ": its compression header is cut short");
       const std::uint64_t nb = word(first, 0, hs);
       if (u128(nb) * hs > u128(end - pos)) fail(a.at, what + ": " + std::to_string(nb) + " compressed blocks cannot fit");
@@ -931,10 +1005,14 @@ class Vtp {
     if (out.length > compressed * 1032 + 64 * u128(nb))
       fail(a.at, what + ": " + std::to_string(std::uint64_t(out.length)) +
                      " bytes claimed from " + std::to_string(std::uint64_t(compressed)) + " compressed");
+    if (!want) {
+      present(compressed, "compressed data");
+      return out;
+    }
     const std::string z = take(compressed, "compressed data");
-    if (want_data) {
+    {
       std::size_t at = 0;
-      for (std::uint64_t i = 0; i < nb; ++i) {
+      for (std::uint64_t i = 0; i < nb && u128(out.data.size()) < want; ++i) {
         const u128 n = i + 1 == nb && last ? last : bs;
         std::string plain(std::size_t(n), '\0');
         uLongf got = uLongf(n);
@@ -959,7 +1037,7 @@ class Vtp {
     const std::uint64_t nc = nc_text.empty() ? 1 : number(nc_text, a.at, what + " NumberOfComponents");
     if (nc < 1 || nc > 4096) fail(a.at, what + ": " + nc_text + " components");
     const u128 values = u128(tuples) * nc;
-    const Block b = block(a, false);
+    const Block b = block(a, 0);
     const u128 have = b.ascii ? b.length : b.length / ws;
     if (have < values)
       fail(a.at, what + ": " + std::to_string(std::uint64_t(values)) + " values are needed but the array holds " +
@@ -972,7 +1050,7 @@ class Vtp {
     const unsigned ws = word_size(type);
     const bool is_signed = type[0] == 'I';
     if (ws == 0 || type[0] == 'F') fail(a.at, "cell offsets of type '" + type + "'");
-    const Block b = block(a, true);
+    const Block b = block(a, u128(n) * ws);  // n values' bytes (in ASCII, at least n words)
     std::vector<long long> out(n);
     for (std::size_t i = 0; i < n; ++i) {
       if (b.ascii) {
