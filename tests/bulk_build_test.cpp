@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -17,6 +18,8 @@
 #include "meshio/generators.hpp"
 #include "meshio/mesh.hpp"
 #include "meshio/omerr_capture.hpp"
+#include "meshio/errors.hpp"
+#include "meshio/read.hpp"
 
 namespace meshlit {
 namespace {
@@ -171,6 +174,45 @@ TEST_P(UncleanList, isRefusedWithTheMeshUntouched) {
 
 INSTANTIATE_TEST_SUITE_P(BulkBuild, UncleanList, testing::ValuesIn(kUnclean),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Every file the suite reads, through the readers themselves: where the reader made no copies
+// (the list was clean, or OpenMesh took each face on the shared vertices), its mesh is add_face's
+// of the same list, array for array; where it made copies, its faces one by one again must make
+// the same ones.
+TEST(BulkBuild, everyTestFileIsWhatAddFaceMakesOfIt) {
+  std::size_t compared = 0;
+  for (const char* dir : {MESHLIT_TEST_DATA, MESHLIT_SAMPLE_DATA "/meshes"})
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      const std::string path = entry.path().string(), name = entry.path().filename().string();
+      const std::string ext = entry.path().extension().string();
+      const bool mesh_file = ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl" ||
+                             ext == ".om" || ext == ".vtp" || ext == ".vtk";
+      if (name.rfind("bad_", 0) == 0 || !mesh_file) continue;
+      SCOPED_TRACE(name);
+      LoadedMesh m;
+      try {
+        m = read_mesh_file(path);
+      } catch (const meshlit::InputError&) {
+        continue;  // not every file in tests/data is meant to load
+      }
+      FaceList l;
+      l.vertices = m.mesh.n_vertices();
+      for (std::size_t f = 0; f + 1 < m.face_start.size(); ++f)
+        l.faces.emplace_back(m.corner_vertex.begin() + m.face_start[f],
+                             m.corner_vertex.begin() + m.face_start[f + 1]);
+      // The copies as the reader made them: vertices past the file's, in the list already.
+      Mesh want = with_vertices(l.vertices);
+      detail::OmerrCapture quiet;
+      for (const auto& f : l.faces) {
+        std::vector<Mesh::VertexHandle> h;
+        for (std::uint32_t v : f) h.emplace_back(int(v));
+        ASSERT_TRUE(want.add_face(h).is_valid());
+      }
+      expect_same(want, m.mesh);
+      ++compared;
+    }
+  EXPECT_GT(compared, 30u);
+}
 
 // The teapot's handle meets its body at one vertex: the loader's list is not clean, and its
 // copies are made one face at a time.
