@@ -183,8 +183,10 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
 
   const PlyElement* vertex_el = nullptr;
   const PlyElement* face_el = nullptr;
+  const PlyElement* strip_el = nullptr;  // "tristrips", as MeshLab and the Stanford files have it
   for (const PlyElement& e : elements) {
-    for (auto [name, el] : {std::pair{"vertex", &vertex_el}, std::pair{"face", &face_el}}) {
+    for (auto [name, el] : {std::pair{"vertex", &vertex_el}, std::pair{"face", &face_el},
+                            std::pair{"tristrips", &strip_el}}) {
       if (e.name != name) continue;
       // A second one would be read past and its entries silently lost.
       if (*el) throw InputError(b.path(), "header", "PLY has two '" + e.name + "' elements");
@@ -215,6 +217,21 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     if (face_el->props[std::size_t(iidx)].type == PlyType::f32 ||
         face_el->props[std::size_t(iidx)].type == PlyType::f64)
       throw InputError(b.path(), "header", "PLY vertex_indices must be an integer type");
+  }
+  // A strip's list is vertex indices, -1 between strips; each strip is its triangles.
+  int istrip = -1;
+  if (strip_el) {
+    for (std::size_t i = 0; i < strip_el->props.size(); ++i) {
+      const PlyProperty& p = strip_el->props[i];
+      if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) istrip = int(i);
+    }
+    if (istrip < 0)
+      throw InputError(b.path(), "header", "PLY tristrips element has no vertex_indices list");
+    const PlyType t = strip_el->props[std::size_t(istrip)].type;
+    if (t == PlyType::f32 || t == PlyType::f64 || t == PlyType::u8 || t == PlyType::u16 ||
+        t == PlyType::u32)
+      throw InputError(b.path(), "header",
+                       "PLY tristrips vertex_indices must be a signed integer type (-1 ends a strip)");
   }
   b.reserve(vertex_el->count, face_el ? face_el->count : 0);
   out.format = format == "ascii"                  ? "ply-ascii"
@@ -256,6 +273,46 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     for (const PendingFace& f : pending)
       add_face(pending_corners.data() + f.first, f.count, f.place);
   };
+  // Strips wait until every face and vertex is in, then go in as triangles, each strip's
+  // winding alternating back (as the VTK reader does with a .vtp's strips).
+  struct PendingStrip {
+    std::size_t first, count;
+    Place place;
+  };
+  std::vector<std::uint32_t> strip_corners;
+  std::vector<PendingStrip> strips;
+  std::vector<double> strip_list;  // one instance's list, -1 separators included
+  auto handle_strips = [&](const Place& place, auto&& check) {
+    std::size_t start = strip_corners.size();
+    auto end_strip = [&] {
+      if (strip_corners.size() > start) strips.push_back({start, strip_corners.size() - start, place});
+      start = strip_corners.size();
+    };
+    for (double v : strip_list) {
+      if (v == -1) {
+        end_strip();
+        continue;
+      }
+      strip_corners.push_back(check(v, place));
+    }
+    end_strip();
+  };
+  auto add_strips = [&] {
+    std::uint32_t tri[3];
+    for (std::size_t k = 0; k < strips.size(); ++k) {
+      const PendingStrip& st = strips[k];
+      const std::uint32_t* ids = strip_corners.data() + st.first;
+      for (std::size_t i = 0; i + 2 < st.count; ++i) {
+        tri[0] = ids[i];
+        tri[1] = ids[i + 1 + (i & 1)];
+        tri[2] = ids[i + 2 - (i & 1)];
+        add_face(tri, 3, st.place);
+      }
+      ++b.report().triangle_strips_split;
+      b.note("tristrips strip " + std::to_string(k) + ": " +
+             std::to_string(st.count >= 2 ? st.count - 2 : 0) + " triangles");
+    }
+  };
   auto check_index = [&](double v, const Place& place) -> std::uint32_t {
     if (!(v >= 0 && v < double(nv_file))) {  // NaN fails too, before any cast
       if (!(std::abs(v) < 9e18))
@@ -268,8 +325,9 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   if (format == "ascii") {
     // One element instance per line, as every ASCII PLY writer emits.
     for (const PlyElement& e : elements) {
-      const bool is_vertex = &e == vertex_el, is_face = &e == face_el;
+      const bool is_vertex = &e == vertex_el, is_face = &e == face_el, is_strip = &e == strip_el;
       for (std::size_t k = 0; k < e.count; ++k) {
+        strip_list.clear();
         do {
           if (!c.next_line())
             c.fail("truncated PLY: file ends after " + std::to_string(k) + " of " +
@@ -284,13 +342,19 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
             continue;
           }
           long long n = c.integer("a list count");
-          if (n < 0 || n > 1'000'000) c.fail("list count " + std::to_string(n) + " is invalid");
+          // Each entry takes two characters at least: a count its line cannot hold is refused
+          // before any is read (a strip list of a whole mesh on one line is common).
+          if (n < 0 || n > (c.line_end() - c.pos() + 1) / 2)
+            c.fail("list count " + std::to_string(n) + " is more than its line holds");
           for (long long i = 0; i < n; ++i) {
             double v = c.number("a list entry");
             if (is_face && int(pi) == iidx) {
               const std::uint32_t i = check_index(v, c.place());
               if (v != double(i)) c.fail("vertex index is not an integer");
               idx.push_back(i);
+            } else if (is_strip && int(pi) == istrip) {
+              if (v != std::floor(v)) c.fail("vertex index is not an integer");
+              strip_list.push_back(v);
             }
           }
           row.push_back(0);
@@ -303,17 +367,20 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
                                         row[std::size_t(inz)]);
         } else if (is_face) {
           handle_face(c.place());
+        } else if (is_strip) {
+          handle_strips(c.place(), check_index);
         }
       }
     }
     add_pending_faces();
+    add_strips();
     return;
   }
 
   // The body starts after the line end of end_header's line ("\n", "\r\n" or a lone "\r").
   PlyBinary in(c.next_line_start(), c.end(), format == "binary_big_endian", b.path());
   for (const PlyElement& e : elements) {
-    const bool is_vertex = &e == vertex_el, is_face = &e == face_el;
+    const bool is_vertex = &e == vertex_el, is_face = &e == face_el, is_strip = &e == strip_el;
     const char* what = e.name.c_str();
     // The common face element, a lone list of uchar counts and 32-bit indices, read directly.
     if (is_face && e.props.size() == 1 && e.props[0].count_type == PlyType::u8 &&
@@ -339,6 +406,7 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     for (std::size_t k = 0; k < e.count; ++k) {
       row.clear();
       idx.clear();
+      strip_list.clear();
       for (std::size_t pi = 0; pi < e.props.size(); ++pi) {
         const PlyProperty& p = e.props[pi];
         if (!p.is_list) {
@@ -351,6 +419,7 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
         for (std::size_t i = 0; i < std::size_t(n); ++i) {
           double v = in.value(p.type, what, k);
           if (is_face && int(pi) == iidx) idx.push_back(check_index(v, Place{0, k}));
+          if (is_strip && int(pi) == istrip) strip_list.push_back(v);
         }
         row.push_back(0);
       }
@@ -362,10 +431,13 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
                                       row[std::size_t(inz)]);
       } else if (is_face) {
         handle_face(Place{0, k});
+      } else if (is_strip) {
+        handle_strips(Place{0, k, "tristrips"}, check_index);
       }
     }
   }
   add_pending_faces();
+  add_strips();
 }
 
 }  // namespace meshlit::detail

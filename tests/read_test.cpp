@@ -597,6 +597,24 @@ TEST_P(FileAsWritten, readsTheFacesTheFileMeans) {
 INSTANTIATE_TEST_SUITE_P(Hunt, FileAsWritten, ::testing::ValuesIn(kWrittenAs),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// PLY triangle strips (a "tristrips" element, -1 between strips), as MeshLab reads them: were
+// read as no faces at all ("the mesh is empty"), or dropped without a word beside a face element.
+std::string ply_strips(const std::string& strips_line, const std::string& faces = "") {
+  return "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+         "property float z\n" +
+         std::string(faces.empty() ? "" : "element face 1\nproperty list uchar int vertex_indices\n") +
+         "element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+         "0 0 0\n1 0 0\n0 1 0\n1 1 0\n" + faces + strips_line + "\n";
+}
+const WrittenAs kStrips[] = {
+    {"plyOneStrip", "ply", ply_strips("4 0 1 2 3"), {{0, 1, 2}, {1, 3, 2}}, 4},
+    {"plyTwoStripsBetweenMinusOne", "ply", ply_strips("7 0 1 2 -1 1 3 2"), {{0, 1, 2}, {1, 3, 2}}, 4},
+    {"plyStripsAfterAFace", "ply", ply_strips("3 1 3 2", "3 0 1 2\n"), {{0, 1, 2}, {1, 3, 2}}, 4},
+};
+INSTANTIATE_TEST_SUITE_P(Strips, FileAsWritten, ::testing::ValuesIn(kStrips),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+
 // A binary STL with bytes after its last triangle is read, and the report says how many.
 TEST(FileAsWritten, binaryStlWithTrailingBytesIsReadAndSaid) {
   std::string stl(80, ' ');
@@ -611,6 +629,28 @@ TEST(FileAsWritten, binaryStlWithTrailingBytesIsReadAndSaid) {
   ASSERT_EQ(m.report.messages.size(), 1u);
   EXPECT_NE(m.report.messages[0].find("7 bytes after the last of the 1 triangles"), std::string::npos)
       << m.report.messages[0];
+}
+
+// The same strips in binary, big-endian, and the report saying what became of them.
+TEST(FileAsWritten, binaryPlyStripsAreSplitAndSaid) {
+  std::string ply = "ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty float x\n"
+                    "property float y\nproperty float z\nelement tristrips 1\n"
+                    "property list int int vertex_indices\nend_header\n";
+  auto be32 = [&](std::uint32_t u) {
+    for (int k = 3; k >= 0; --k) ply.push_back(char((u >> (8 * k)) & 0xff));
+  };
+  for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 1.f, 1.f, 0.f}) {
+    std::uint32_t u;
+    std::memcpy(&u, &v, 4);
+    be32(u);
+  }
+  be32(4);
+  for (int i : {0, 1, 2, 3}) be32(std::uint32_t(i));
+  const LoadedMesh m = meshlit::read_mesh_bytes(ply, "ply", "strips.ply");
+  ASSERT_EQ(m.mesh.n_faces(), 2u);
+  EXPECT_EQ(m.report.triangle_strips_split, 1u);
+  ASSERT_EQ(m.report.messages.size(), 1u);
+  EXPECT_EQ(m.report.messages[0], "tristrips strip 0: 2 triangles");
 }
 
 // Still refused, with the place: a corner "1//" with no normal index (it took the next corner's
