@@ -206,14 +206,20 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   const int inx = prop_index(*vertex_el, "nx"), iny = prop_index(*vertex_el, "ny"),
             inz = prop_index(*vertex_el, "nz");
   const bool has_normals = inx >= 0 && iny >= 0 && inz >= 0;
+  // The element's vertex index list (vertex_indices, or vertex_index as some writers call it).
+  auto index_list = [&](const PlyElement& e) {
+    int found = -1;
+    for (std::size_t i = 0; i < e.props.size(); ++i) {
+      const PlyProperty& p = e.props[i];
+      if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) found = int(i);
+    }
+    if (found < 0)
+      throw InputError(b.path(), "header", "PLY " + e.name + " element has no vertex_indices list");
+    return found;
+  };
   int iidx = -1;
   if (face_el) {
-    for (std::size_t i = 0; i < face_el->props.size(); ++i) {
-      const PlyProperty& p = face_el->props[i];
-      if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) iidx = int(i);
-    }
-    if (iidx < 0)
-      throw InputError(b.path(), "header", "PLY face element has no vertex_indices list");
+    iidx = index_list(*face_el);
     if (face_el->props[std::size_t(iidx)].type == PlyType::f32 ||
         face_el->props[std::size_t(iidx)].type == PlyType::f64)
       throw InputError(b.path(), "header", "PLY vertex_indices must be an integer type");
@@ -221,12 +227,7 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   // A strip's list is vertex indices, -1 between strips; each strip is its triangles.
   int istrip = -1;
   if (strip_el) {
-    for (std::size_t i = 0; i < strip_el->props.size(); ++i) {
-      const PlyProperty& p = strip_el->props[i];
-      if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) istrip = int(i);
-    }
-    if (istrip < 0)
-      throw InputError(b.path(), "header", "PLY tristrips element has no vertex_indices list");
+    istrip = index_list(*strip_el);
     const PlyType t = strip_el->props[std::size_t(istrip)].type;
     if (t == PlyType::f32 || t == PlyType::f64 || t == PlyType::u8 || t == PlyType::u16 ||
         t == PlyType::u32)
