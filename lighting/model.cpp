@@ -136,8 +136,7 @@ double power(double x, double e) {
 double spot_factor(const EyeLight& light, const glm::dvec3& l) {
   if (!light.spot) return 1;
   const double c = -glm::dot(l, light.spot_direction);
-  const double cos_cutoff = light.spot_cos_cutoff;
-  if (c < (cos_cutoff == 0 ? 0.0 : cos_cutoff - kSpotEdgeDouble)) return 0;
+  if (c < spot_edge_cos(light.spot_cos_cutoff, kSpotEdgeDouble)) return 0;
   return power(std::max(c, 0.0), light.spot_exponent);
 }
 

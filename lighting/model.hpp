@@ -38,6 +38,12 @@ struct EyeLight {
 constexpr double kSpotEdgeDouble = 1e-14;  // some 50 ulps of 1
 constexpr double kSpotEdgeFloat = 1e-6;    // some 16 ulps of 1: 0.08 degrees about a 0 cutoff's axis
 
+// The least c that is lit: cos(cutoff) less `allowance`, never below 0 (a cutoff just under 90
+// must not reach behind the spot), and 0 itself for a cutoff of 90.
+inline double spot_edge_cos(double cos_cutoff, double allowance) {
+  return cos_cutoff - allowance > 0 ? cos_cutoff - allowance : 0.0;
+}
+
 // The model matrix M = step[0] * step[1] * ... (rotate in degrees about a normalized axis).
 glm::dmat4 model_matrix(const std::vector<TransformStep>& steps);
 

@@ -214,9 +214,7 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     spot_dir.push_back(l.spot_direction);
     // A light without a spot, in a shader that evaluates every spot anyway: always inside.
     // The edge's allowance for float's rounding of c (model.hpp, kSpotEdgeFloat).
-    spot_cos.push_back(!l.spot                    ? -2.0
-                       : l.spot_cos_cutoff == 0.0 ? 0.0
-                                                  : l.spot_cos_cutoff - kSpotEdgeFloat);
+    spot_cos.push_back(!l.spot ? -2.0 : spot_edge_cos(l.spot_cos_cutoff, kSpotEdgeFloat));
     // Past float's range c^exponent would be pow(c, inf); as with shininess, any exponent this
     // large gives the same image (0 for c < 1, 1 for c = 1).
     spot_exp.push_back(l.spot ? std::min(l.spot_exponent, 1e30) : 0.0);
@@ -332,7 +330,7 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     throw InputError(
         lm.path, "",
         std::string("the scene asks for the file's vertex normals (normals.vertex \"file\") and ") +
-            (lm.file_normals_partial ? "not every face corner has one in it" : "it has none"));
+            (lm.file_normals_unusable.empty() ? "it has none" : lm.file_normals_unusable));
 
   // Render vertices: one per normal slot; one per face corner where every corner has a normal
   // of its own (the file's own normals); flat shading needs none, its per-face values go to a

@@ -168,6 +168,7 @@ void MeshBuilder::add_face(const std::uint32_t* indices, std::size_t n, const Pl
   for (const Vec3d& n : nrm_)
     if (normals_usable && !(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]))) {
       normals_usable = false;
+      normal_not_finite_ = true;
       note_at(file_face, where() + ": a stored normal is not finite; the file's normals are ignored");
     }
   if (normals_usable)
@@ -303,7 +304,9 @@ void MeshBuilder::finish() {
     out_.vertex_line.shrink_to_fit();
   }
   if (!all_corners_have_normals_) {
-    out_.file_normals_partial = some_corners_have_normals_;
+    out_.file_normals_unusable = normal_not_finite_             ? "a stored normal is not finite"
+                                 : some_corners_have_normals_ ? "not every face corner has one in it"
+                                                              : "";
     out_.file_corner_normals.clear();
     out_.file_corner_normals.shrink_to_fit();
   }

@@ -60,6 +60,7 @@ class MeshBuilder {
   std::string path_;
   bool all_corners_have_normals_ = true;
   bool some_corners_have_normals_ = false;
+  bool normal_not_finite_ = false;
   int index_base_ = 0;
   std::vector<std::uint32_t> idx_;
   std::vector<Vec3d> nrm_;

@@ -57,26 +57,30 @@ bool build_connectivity(Mesh& mesh, const std::vector<std::uint32_t>& face_start
 
   // Each corner's halfedge: 2e where its face is the first to use edge e, 2e + 1 for the
   // second; a third face, or a second running the same way, is not clean.
+  // The first unclean edge ends the pass, and a search ends at an edge's third use: K faces on
+  // one edge (a fin, a face repeated K times) would otherwise search their bucket of K, K times.
   std::vector<std::uint32_t> corner_halfedge(nc);
   std::uint32_t edges = 0;
-  bool clean = true;
-  each_corner([&](std::uint32_t, std::uint32_t c, std::uint32_t n) {
-    const std::uint32_t a = cv[c], b = cv[n], k = key(a, b), other = k == a ? b : a;
-    std::uint32_t first = kNone, uses = 0;
-    for (std::uint32_t i = start[k]; i < start[k + 1]; ++i)
-      if (bucket_other[i] == other) {
-        if (first == kNone) first = bucket_corner[i];
-        ++uses;
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    const std::uint32_t s = fs[f], e = fs[f + 1];
+    for (std::uint32_t c = s; c < e; ++c) {
+      const std::uint32_t a = cv[c], b = cv[c + 1 < e ? c + 1 : s], k = key(a, b),
+                          other = k == a ? b : a;
+      std::uint32_t first = kNone, uses = 0;
+      for (std::uint32_t i = start[k]; i < start[k + 1] && uses < 3; ++i)
+        if (bucket_other[i] == other) {
+          if (first == kNone) first = bucket_corner[i];
+          ++uses;
+        }
+      if (uses > 2) return false;
+      if (first == c) {
+        corner_halfedge[c] = 2 * edges++;
+      } else {
+        if (cv[first] == a) return false;  // both faces run a -> b: one of them is flipped
+        corner_halfedge[c] = corner_halfedge[first] ^ 1u;
       }
-    if (first == c) {
-      corner_halfedge[c] = 2 * edges++;
-    } else {
-      // Both faces run a -> b: one of them is flipped.
-      clean = clean && uses == 2 && cv[first] != a;
-      corner_halfedge[c] = corner_halfedge[first] ^ 1u;
     }
-  });
-  if (!clean) return false;
+  }
 
   // The halfedges, straight into OpenMesh's arrays; a bucket array becomes a per-vertex one.
   mesh.resize(nv, edges, nf);

@@ -79,9 +79,10 @@ struct LoadedMesh {
   // Normals stored in the file, if every kept face corner has one: one per face corner, in the
   // order of the mesh's faces and of each face's vertices (as face_table() lists corners).
   std::vector<Vec3d> file_corner_normals;
-  // The file gave normals to some corners but not all (file_corner_normals is then empty): so
-  // that "the file's normals" can be refused for what it is, not as "it has none".
-  bool file_normals_partial = false;
+  // Why file_corner_normals is empty though the file has normals ("not every face corner has
+  // one in it", "a stored normal is not finite"); empty when the file has none. So that a
+  // scene asking for the file's normals is refused for what it is, not as "it has none".
+  std::string file_normals_unusable;
   LoadReport report;
 };
 

@@ -169,15 +169,33 @@ LoadedMesh mesh_from_polygons(const std::vector<std::array<double, 3>>& points,
   return out;
 }
 
-LoadedMesh read_mesh_file(const std::string& path) {
-  const std::string ext = lowercase_extension(path);
+namespace {
+// Each returns one named object only (or a prvalue), so that it is built in the caller's place:
+// a LoadedMesh that moves is copied (mesh.hpp), and read_mesh_file mixing `return out;` with
+// other returns had copied every .om, .vtp and .vtk mesh once.
+LoadedMesh read_om_file(const std::string& path) {
   LoadedMesh out;
   out.path = path;
-  if (ext == "om") {
-    out.format = "om";
-    detail::read_om(path, out);
-    return out;
-  }
+  out.format = "om";
+  detail::read_om(path, out);
+  return out;
+}
+
+LoadedMesh read_vtk_file(const std::string& path, const std::string& ext) {
+  LoadedMesh out;
+  out.path = path;
+  MeshBuilder b(out, path);
+  OmerrCapture quiet;  // OpenMesh prints a line for every face it refuses; the report says it
+  out.format = ext;
+  detail::read_vtk_polydata(path, ext == "vtp", b);
+  b.finish();
+  return out;
+}
+}  // namespace
+
+LoadedMesh read_mesh_file(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == "om") return read_om_file(path);
   const bool ours = ext == "obj" || ext == "off" || ext == "ply" || ext == "stl";
   if (!ours && ext != "vtp" && ext != "vtk")
     throw InputError(
@@ -185,12 +203,7 @@ LoadedMesh read_mesh_file(const std::string& path) {
         (ext.empty() ? std::string("no file extension") : "unknown mesh format '." + ext + "'") +
             " (expected one of " + mesh_extensions() + ")");
   if (ours) return read_mesh_bytes(read_file_bytes(path), ext, path);
-  MeshBuilder b(out, path);
-  OmerrCapture quiet;  // OpenMesh prints a line for every face it refuses; the report says it
-  out.format = ext;
-  detail::read_vtk_polydata(path, ext == "vtp", b);
-  b.finish();
-  return out;
+  return read_vtk_file(path, ext);
 }
 
 LoadedMesh read_mesh_bytes(const std::string& bytes, const std::string& format,

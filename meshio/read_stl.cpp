@@ -74,10 +74,23 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
   std::size_t first = bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   while (first < size && std::isspace(static_cast<unsigned char>(bytes[first]))) ++first;
   const bool looks_ascii = size >= first + 5 && lowercase(bytes.substr(first, 5)) == "solid";
+  // "solid" starts the header of some binary STL files too ("SolidWorks ..."): it is ASCII only
+  // if the line after it starts a facet (or ends the solid).
+  bool ascii_body = looks_ascii && size < 84;
+  if (looks_ascii && size >= 84) {
+    TextCursor peek(bytes, b.path());
+    peek.skip_byte_order_mark();
+    while (peek.next_line() && peek.at_line_end(false)) {  // to the "solid" line
+    }
+    while (peek.next_line() && peek.at_line_end(false)) {  // to the one after it
+    }
+    const std::string next = lowercase(std::string(peek.word()));
+    ascii_body = next == "facet" || next == "endsolid";
+  }
   // Binary whenever the size fits the count, whatever its header says; a binary file with
   // bytes after its last triangle (some exporters pad) is read too, and the report says so.
   const bool binary = size >= 84 && (84 + 50ull * count == size ||
-                                     (!looks_ascii && count > 0 && 84 + 50ull * count < size));
+                                     (!ascii_body && count > 0 && 84 + 50ull * count < size));
   if (binary) {
     Welder w(b);
     w.reserve(count / 2 + 3);
@@ -105,22 +118,13 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
                          std::to_string(84 + 50ull * count) + " bytes) but the file has " +
                          std::to_string(size) + " bytes");
   }
-  if (size >= 84) {
-    // "solid" starts the header of some binary STL files too: unless the line after it starts
-    // a facet (or ends the solid), this is no ASCII STL, and its size says no binary STL.
-    TextCursor peek(bytes, b.path());
-    peek.skip_byte_order_mark();
-    while (peek.next_line() && peek.at_line_end(false)) {  // to the "solid" line
-    }
-    while (peek.next_line() && peek.at_line_end(false)) {  // to the one after it
-    }
-    const std::string next = lowercase(std::string(peek.word()));
-    if (next != "facet" && next != "endsolid")
-      throw InputError(b.path(), "header",
-                       "neither ASCII STL (no 'facet' after 'solid ...') nor binary STL (84 + 50 x " +
-                           std::to_string(count) + " = " + std::to_string(84 + 50ull * count) +
-                           " bytes for its count of " + std::to_string(count) +
-                           " triangles; the file has " + std::to_string(size) + " bytes)");
+  if (!ascii_body) {
+    // No ASCII STL, and its size says no binary STL.
+    throw InputError(b.path(), "header",
+                     "neither ASCII STL (no 'facet' after 'solid ...') nor binary STL (84 + 50 x " +
+                         std::to_string(count) + " = " + std::to_string(84 + 50ull * count) +
+                         " bytes for its count of " + std::to_string(count) +
+                         " triangles; the file has " + std::to_string(size) + " bytes)");
   }
   TextCursor c(bytes, b.path());
   c.skip_byte_order_mark();

@@ -31,7 +31,10 @@ class TextCursor {
   bool next_line() {
     if (started_) p_ = next_;
     started_ = true;
-    if (p_ >= end_) return false;
+    if (p_ >= end_) {
+      line_end_ = p_ = end_;  // an empty line at the end: at_line_end() holds, nothing is read
+      return false;
+    }
     ++line_;
     const char* nl = next_of('\n', nl_);
     const char* cr = next_of('\r', cr_);

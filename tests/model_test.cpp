@@ -154,6 +154,15 @@ TEST(Model, spotEdgeAtFortyFiveDegreesIsLitThoughCRoundsBelowIt) {
   EXPECT_EQ(spot_factor(s, light_vector(s, {1.000001, 0, 0}, {0, 0, 1})), 0);
 }
 
+// The allowance never reaches behind the spot: a cutoff just under 90 (cos 1.7e-7, less than
+// the allowance) lights nothing at c < 0, as a cutoff of 90 does not.
+TEST(Model, spotEdgeAllowanceStopsAtTheSpotsPlane) {
+  const EyeLight s = spot({0, 0, 0}, {0, 0, -1}, 89.99999, 0);
+  EXPECT_EQ(spot_factor(s, light_vector(s, {1, 0, 1e-9}, {0, 0, 1})), 0);  // just behind
+  EXPECT_EQ(spot_factor(s, light_vector(s, {1, 0, -1e-3}, {0, 0, 1})), 1);
+  EXPECT_EQ(spot_edge_cos(1.7e-7, kSpotEdgeFloat), 0.0);
+}
+
 TEST(Model, spotCutoffZeroLightsOnlyItsAxis) {
   const EyeLight s = spot({0, 0, 0}, {0, 0, -1}, 0, 3);
   EXPECT_EQ(spot_factor(s, light_vector(s, {0, 0, -4}, {0, 0, 1})), 1);

@@ -566,6 +566,8 @@ const WrittenAs kWrittenAs[] = {
     // Was: refused at the backslash; the OBJ specification continues the line.
     {"objFaceContinuedOnTheNextLine", "obj", kSquare + "f 1 2 \\\n  3 4\n", {{0, 1, 2, 3}}, 4},
     {"objFaceContinuedTwice", "obj", kSquare + "f 1 \\\n2 \\\n 3 4\n", {{0, 1, 2, 3}}, 4},
+    // Was: "expected a vertex index, found 'end of line'" (the cursor read past the file's end).
+    {"objFaceContinuedAtTheEndOfTheFile", "obj", kSquare + "f 1 2 3 \\\n", {{0, 1, 2}}, 4},
     // Were: read as binary and refused ("declares 824193056 triangles").
     {"stlAsciiInCapitals", "stl", stl_facets("SOLID", "FACET", "VERTEX"), {{0, 1, 2}, {1, 3, 2}}, 4},
     {"stlAsciiAfterSpaces", "stl", "  \n " + stl_facets("solid", "facet", "vertex"),
@@ -651,6 +653,21 @@ TEST(FileAsWritten, binaryPlyStripsAreSplitAndSaid) {
   EXPECT_EQ(m.report.triangle_strips_split, 1u);
   ASSERT_EQ(m.report.messages.size(), 1u);
   EXPECT_EQ(m.report.messages[0], "tristrips strip 0: 2 triangles");
+}
+
+// The same with a header that starts with "solid", as SolidWorks writes them: still binary,
+// since no facet follows (it was refused as "neither ASCII nor binary STL").
+TEST(FileAsWritten, binaryStlWhoseHeaderSaysSolidWithTrailingBytesIsRead) {
+  std::string stl = "solid SolidWorks part";
+  stl.resize(80, ' ');
+  const std::uint32_t count = 1;
+  stl.append(reinterpret_cast<const char*>(&count), 4);
+  const float tri[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+  stl.append(reinterpret_cast<const char*>(tri), sizeof tri);
+  stl.append(2, '\0');
+  stl.append(7, 'x');
+  const LoadedMesh m = meshlit::read_mesh_bytes(stl, "stl", "padded.stl");
+  EXPECT_EQ(m.mesh.n_faces(), 1u);
 }
 
 // Still refused, with the place: a corner "1//" with no normal index (it took the next corner's
@@ -1424,6 +1441,23 @@ TEST(LargeInput, aFanOf300kTrianglesAroundOneVertexLoads) {
   EXPECT_EQ(m.mesh.n_faces(), std::size_t(n));
   EXPECT_FALSE(m.report.changed());
   EXPECT_EQ(m.mesh.valence(Mesh::VertexHandle(0)), std::size_t(n + 1));
+}
+
+// 300000 triangles on one edge (a fin; a face repeated over and over does the same): the build
+// at once searched the edge's bucket of 300000 for each of them before refusing the list (a
+// review measured 4.7 s at 100000, about 40 s here); it stops at the edge's third use now, and
+// the faces go in one by one, each with its own copies.
+TEST(LargeInput, aFinOf300kTrianglesOnOneEdgeLoads) {
+  const int n = 300'000;
+  std::vector<std::array<double, 3>> points{{0, 0, 0}, {1, 0, 0}};
+  std::vector<std::vector<int>> faces;
+  for (int i = 0; i < n; ++i) {
+    points.push_back({0.5, 1 + 1e-3 * i, 1e-3 * i});
+    faces.push_back({0, 1, i + 2});
+  }
+  const LoadedMesh m = meshlit::mesh_from_polygons(points, faces, "fin");
+  EXPECT_EQ(m.mesh.n_faces(), std::size_t(n));
+  EXPECT_EQ(m.report.faces_split_off, std::size_t(n - 1)) << "all run 0 -> 1: only the first fits";
 }
 
 // ASCII and binary STL add each new corner's vertex as they meet it, between faces. A copy

@@ -975,17 +975,24 @@ TEST(FileNormals, zeroAndHugeStoredNormalsLightAsTheFacesNormal) {
   }
 }
 
-// "file" on a mesh some of whose corners have normals: refused, and said so (it said "it has
-// none" of a file that has some).
-TEST(FileNormals, someCornersWithoutNormalsAreRefusedForWhatTheyAre) {
-  const LoadedMesh m = read_mesh_bytes(
-      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n", "obj", "partial.obj");
-  const Scene s = with(R"("normals": {"vertex": "file"})");
-  try {
-    test::OffscreenScene drawn(m, s);
-    ADD_FAILURE() << "drawn";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not every face corner has one"), std::string::npos) << e.what();
+// "file" on a mesh whose normals cannot be used: refused, and said why (it said "it has none"
+// of a file that has some, and of one whose normals are there but one is not finite).
+TEST(FileNormals, unusableFileNormalsAreRefusedForWhatTheyAre) {
+  const char* kSquare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+  for (const auto& [obj, why] :
+       {std::pair{std::string(kSquare) + "vn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n",
+                  "not every face corner has one in it"},
+        std::pair{std::string(kSquare) + "vn 0 0 1\nvn nan 0 1\nf 1//1 2//1 3//1\nf 1//2 3//1 4//1\n",
+                  "a stored normal is not finite"},
+        std::pair{std::string(kSquare) + "f 1 2 3\n", "it has none"}}) {
+    const LoadedMesh m = read_mesh_bytes(obj, "obj", "normals.obj");
+    const Scene s = with(R"("normals": {"vertex": "file"})");
+    try {
+      test::OffscreenScene drawn(m, s);
+      ADD_FAILURE() << "drawn: " << obj;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
   }
 }
 
