@@ -94,7 +94,7 @@ bool build_connectivity(Mesh& mesh, const std::vector<std::uint32_t>& face_start
   std::vector<std::uint32_t> last_corner = std::move(bucket_corner);
   last_corner.assign(nv, kNone);
   each_corner([&](std::uint32_t f, std::uint32_t c, std::uint32_t n) {
-    const HH h(int(corner_halfedge[c]));
+    const HH h{int(corner_halfedge[c])};
     mesh.set_vertex_handle(h, VH(int(cv[n])));
     mesh.set_vertex_handle(HH(h.idx() ^ 1), VH(int(cv[c])));
     mesh.set_face_handle(h, OpenMesh::FaceHandle(int(f)));
