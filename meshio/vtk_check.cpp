@@ -997,6 +997,12 @@ class Vtp {
       h = h3 + take(u128(nb) * hs, "compression header");
     }
     const std::uint64_t nb = word(h, 0, hs), bs = word(h, hs, hs), last = word(h, 2 * hs, hs);
+    // VTK divides by the block size (a 0 ended the process with SIGFPE: found by the fuzz pass)
+    // and sizes its buffers by it, so a last block larger than the others is refused too.
+    if (nb > 0 && bs == 0) fail(a.at, what + ": its compression header gives a block size of 0");
+    if (last > bs)
+      fail(a.at, what + ": its last compressed block (" + std::to_string(last) +
+                     " bytes) is larger than the block size (" + std::to_string(bs) + ")");
     u128 compressed = 0;
     std::vector<std::uint64_t> sizes(nb);
     for (std::uint64_t i = 0; i < nb; ++i) compressed += sizes[i] = word(h, std::size_t((3 + i) * hs), hs);

@@ -975,6 +975,9 @@ const BadCase kBad[] = {
     // whatever a count said.
     {"VtpBase64ShorterThanItsHeader", "bad_vtp_short_base64.vtp", "line 12",
      "its header says 96 bytes but the base64 data holds 64"},
+    // A compressed block size of 0: VTK divided by it (SIGFPE; the fuzz pass's find).
+    {"VtpCompressedBlockSizeZero", "bad_vtp_zero_block_size.vtp", "line 12",
+     "its compression header gives a block size of 0"},
     {"VtpBillionPoints", "bad_vtp_huge_point_count.vtp", "line 7",
      "3000000000 values are needed but the array holds 24"},
     {"VtpBillionPolygons", "bad_vtp_huge_polygon_count.vtp", "line 15",
