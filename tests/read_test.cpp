@@ -1524,11 +1524,16 @@ std::string arrays_then_one_past(std::size_t k) {
     s += "<DataArray type=\"Float32\" Name=\"a" + std::to_string(i) + "\" format=\"appended\" offset=\"0\"/>\n";
   return s + "<DataArray type=\"Float32\" Name=\"past\" format=\"appended\" offset=\"999999999\"/>\n";
 }
-void expect_past_the_appended_data(const std::string& path, std::size_t k) {
+// The file is refused at `place` for `cause`.
+void expect_refused_at(const std::string& path, const std::string& place, const std::string& cause) {
   const std::optional<InputError> e = read_error(path);
   ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->place(), "line " + std::to_string(7 + k)) << e->what();
-  EXPECT_EQ(e->cause(), "PointData past: offset 999999999 is past the appended data") << e->what();
+  EXPECT_EQ(e->place(), place) << e->what();
+  EXPECT_EQ(e->cause(), cause) << e->what();
+}
+void expect_past_the_appended_data(const std::string& path, std::size_t k) {
+  expect_refused_at(path, "line " + std::to_string(7 + k),
+                    "PointData past: offset 999999999 is past the appended data");
 }
 
 // Each array's block of appended base64 data was decoded from its offset to the end of the
@@ -1568,10 +1573,7 @@ TEST(LargeInput, manyPiecesAreEachCheckedAgainstTheirOwnArrays) {
   s += "<Piece NumberOfPoints=\"1\"></Piece>\n</PolyData>\n</VTKFile>\n";
   const std::string path = dir.file("pieces.vtp");
   write_text(path, s);
-  const std::optional<InputError> e = read_error(path);
-  ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->place(), "line " + std::to_string(4 + n)) << e->what();
-  EXPECT_EQ(e->cause(), "the piece has 1 points but no Points array") << e->what();
+  expect_refused_at(path, "line " + std::to_string(4 + n), "the piece has 1 points but no Points array");
 }
 
 // A tag with no '=' in it had its '=' looked for in the rest of the file: 500000 "<a/>" took
@@ -1586,10 +1588,7 @@ TEST(LargeInput, manyTagsWithoutAttributesAreScannedOnce) {
   s += "\n</Piece>\n</PolyData>\n</VTKFile>\n";
   const std::string path = dir.file("tags.vtp");
   write_text(path, s);
-  const std::optional<InputError> e = read_error(path);
-  ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->place(), "line 4") << e->what();
-  EXPECT_EQ(e->cause(), "the piece has 1 points but no Points array") << e->what();
+  expect_refused_at(path, "line 4", "the piece has 1 points but no Points array");
 }
 
 // What an appended base64 block holds, now counted instead of decoded: up to the first
