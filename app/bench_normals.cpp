@@ -161,6 +161,23 @@ int bench_normals(const BenchOptions& o) {
                    {"threads", threads}});
         }
 
+  // The renderer's call for Gouraud and Phong: vertex normals only (no face normal kept).
+  double vertex_only = 0, vertex_only_2t = 0;
+  for (int threads : {1, 2}) {
+    NormalOptions no{FaceNormalMethod::newell, VertexWeighting::uniform, 180, threads};
+    no.face_normals = false;
+    const std::string name =
+        std::string("newell+uniform+double") + (threads == 2 ? "+2threads" : "") + "+vertex_only";
+    if (!o.only.empty() && name.find(o.only) == std::string::npos) continue;
+    Normals<double> n;
+    Row r{name, time_it(o.runs, [&] { compute_normals(table, no, n); }), {}, true};
+    std::vector<Vec3d> per_vertex(n.vertex.begin(), n.vertex.end());
+    r.err = angle_error(per_vertex, surf.normals);
+    (threads == 2 ? vertex_only_2t : vertex_only) = r.t.median_ms;
+    emit(r, {{"face_method", "newell"}, {"weighting", "uniform"}, {"precision", "double"},
+             {"crease_deg", 180}, {"threads", threads}, {"face_normals", false}});
+  }
+
   // Peer: OpenMesh's update_normals on a float triangle mesh (uniform: the sum of unit face
   // normals), the form most OpenMesh users have.
   {
@@ -284,6 +301,14 @@ int bench_normals(const BenchOptions& o) {
                 om / newell_uniform_double);
     std::printf("  update_normals / (reader's record + newell+uniform+double+2threads)  %.2f\n",
                 om / (t_record + newell_uniform_double_2t));
+    std::printf("  update_normals / (reader's record + newell+uniform+double+2threads+vertex_only)"
+                "  %.2f  (the renderer's call; goal >= 2)\n",
+                om / (t_record + vertex_only_2t));
+    std::printf("  update_normals / newell+uniform+double+2threads+vertex_only, table built  %.2f"
+                "  (goal >= 3)\n",
+                om / vertex_only_2t);
+    std::printf("  update_normals / newell+uniform+double+vertex_only, table built  %.2f  (1 thread)\n",
+                om / vertex_only);
     std::printf("  vtkPolyDataNormals / newell+uniform+double             %.2f  (goal >= 10)\n",
                 vtk / newell_uniform_double);
     std::printf("robust options against the flat loop (time / flat loop; goal <= 3)\n");

@@ -325,6 +325,7 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   // thread costs more than it saves. The split is by face index, so a mesh's normals depend
   // on its size only, never on the machine or on timing.
   o.threads = table.face_count() >= 100000 ? 2 : 1;
+  o.face_normals = false;  // Gouraud and Phong draw the vertex normals only
   const bool from_file = scene.normals.vertex == VertexNormalSource::file;
   if (from_file && lm.file_corner_normals.empty())
     throw InputError(

@@ -397,7 +397,9 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
          !"compute_normals: creases need face_table(mesh, with_adjacency = true)");
   const bool want_area = o.weighting == VertexWeighting::area;
   const bool want_s = o.weighting == VertexWeighting::angle || o.weighting == VertexWeighting::max;
-  out.face.resize(nf);
+  // Creases test the face normals before any sum, so they are kept then in any case.
+  const bool keep_faces = o.face_normals || creases;
+  out.face.resize(keep_faces ? nf : 0);
   out.corner_slot.clear();
   out.slot_vertex.clear();
 
@@ -429,12 +431,19 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   const int threads = creases ? 1 : std::max(1, std::min(o.threads, 2));
   std::vector<Vec> sum2;
   std::vector<T> weight, weight2;
+  // The common case on its own: uniform weights, no creases, triangles only (faces have 3
+  // corners or more, so 3 a face on average means 3 each). The same arithmetic as the general
+  // loop, without the per-face dispatch and without the weight sums: with uniform weights a
+  // vertex's weight is the count of its faces of non-zero normal, which only the cancellation
+  // test needs, and only for the few sums small enough to be in doubt (counted afterwards).
+  const bool uniform_triangles = !creases && o.weighting == VertexWeighting::uniform &&
+                                 t.face_start[nf] == 3 * nf;
 
   auto run_faces = [&](std::size_t f_begin, std::size_t f_end, std::vector<Vec>& sums,
                        std::vector<T>& weights) {
     // Zeroed in the thread that fills them: their pages fault in there.
     sums.assign(slots, Vec(0));
-    weights.assign(slots, T(0));
+    if (!uniform_triangles) weights.assign(slots, T(0));
     Vec* const sum = sums.data();
     T* const wsum = weights.data();
     std::vector<const Vec3d*> scratch;
@@ -446,26 +455,24 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
       a[2] += T(v[2]);
       wsum[i] += T(w_abs);
     };
-    // The common case on its own: uniform weights, no creases, triangles only (faces have 3
-    // corners or more, so 3 a face on average means 3 each). The same arithmetic as below,
-    // without the per-face dispatch.
-    if (!creases && o.weighting == VertexWeighting::uniform &&
-        t.face_start[f_end] - t.face_start[f_begin] == 3 * (f_end - f_begin)) {
+    if (uniform_triangles) {
       const Vec3d* const P = t.points.data();
       const std::uint32_t* const cv = t.corner_vertex.data();
-      const std::uint32_t first = t.face_start[f_begin];
       for (std::size_t f = f_begin; f < f_end; ++f) {
-        const std::uint32_t b = first + std::uint32_t(3 * (f - f_begin));
-        const Vec3d N = triangle_cross<double>(P[cv[b]], P[cv[b + 1]], P[cv[b + 2]], 1.0);
+        const std::size_t b = 3 * f;
+        const std::uint32_t i0 = cv[b], i1 = cv[b + 1], i2 = cv[b + 2];
+        const Vec3d N = triangle_cross<double>(P[i0], P[i1], P[i2], 1.0);
         const double l2 = N.sqrnorm();
         const Vec3d n = l2 > 1e-280 && l2 < 1e280
                             ? N * (1 / std::sqrt(l2))
                             : face_geom(t, f, o.face, false, scratch).n;  // scaled first
-        out.face[f] = cast<T>(n);
-        const double w = n.sqrnorm() > 0 ? 1 : 0;
-        add(b, n, w);
-        add(b + 1, n, w);
-        add(b + 2, n, w);
+        if (keep_faces) out.face[f] = cast<T>(n);
+        for (const std::uint32_t i : {target[b], target[b + 1], target[b + 2]}) {
+          Vec& a = sum[i];
+          a[0] += T(n[0]);
+          a[1] += T(n[1]);
+          a[2] += T(n[2]);
+        }
       }
       return;
     }
@@ -482,7 +489,7 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
       } else {
         const FaceGeom g = face_geom(t, f, o.face, want_area, scratch, want_s);
         n = g.n;
-        out.face[f] = cast<T>(n);
+        if (keep_faces) out.face[f] = cast<T>(n);
         aw = g.area_w;
         s = g.s;
       }
@@ -561,15 +568,19 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
     }
   };
   // Normalizes slots [i_begin, i_end) in place, adding the second thread's sums; lists the
-  // slots whose sums cancelled (rare: a folded sheet).
-  auto finish = [&](std::size_t i_begin, std::size_t i_end, std::vector<std::uint32_t>& cancelled) {
+  // slots whose sums cancelled (rare: a folded sheet). Without weight sums (uniform_triangles)
+  // a weight is at most the corner count, and a sum too small to pass the test with that
+  // bound is left summed in place and listed as in doubt, for its weight to be counted.
+  auto finish = [&](std::size_t i_begin, std::size_t i_end, std::vector<std::uint32_t>& cancelled,
+                    std::vector<std::uint32_t>& in_doubt) {
     const T tiny = 64 * std::numeric_limits<T>::epsilon();
+    const T w_bound = T(2) * T(t.corner_vertex.size());  // twice, against its rounding to T
     for (std::size_t i = i_begin; i < i_end; ++i) {
       Vec sum = out.vertex[i];
-      T w = weight[i];
+      T w = uniform_triangles ? w_bound : weight[i];
       if (!sum2.empty()) {
         sum += sum2[i];
-        w += weight2[i];
+        if (!uniform_triangles) w += weight2[i];
       }
       const T l2 = sum.sqrnorm();
       // Sums are of unit vectors times weights of order 1, so |sum|^2 is almost always well
@@ -579,27 +590,62 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
       const Vec u = in_range ? sum * (T(1) / std::sqrt(l2)) : unit(sum);
       if (u.sqrnorm() > 0 && !(std::sqrt(l2) <= tiny * w)) {
         out.vertex[i] = u;
+      } else if (uniform_triangles) {
+        out.vertex[i] = sum;
+        in_doubt.push_back(std::uint32_t(i));
       } else {
         out.vertex[i] = Vec(0);
         if (w > 0) cancelled.push_back(std::uint32_t(i));
       }
     }
   };
-  std::vector<std::uint32_t> cancelled;
+  std::vector<const Vec3d*> scratch2;
+  auto face_normal = [&](std::size_t f) {
+    return keep_faces ? out.face[f] : cast<T>(face_geom(t, f, o.face, false, scratch2).n);
+  };
+  std::vector<std::uint32_t> cancelled, in_doubt;
   if (threads == 2) {
     // Allocated here, filled (and so faulted in) there: memory a thread allocates goes back
     // to that thread's malloc arena, where the main thread's next arrays cannot reuse it.
     sum2.reserve(slots);
-    weight2.reserve(slots);
+    if (!uniform_triangles) weight2.reserve(slots);
     in_parallel([&] { run_faces(0, nf / 2, out.vertex, weight); },
                 [&] { run_faces(nf / 2, nf, sum2, weight2); });
-    std::vector<std::uint32_t> cancelled2;
-    in_parallel([&] { finish(0, slots / 2, cancelled); },
-                [&] { finish(slots / 2, slots, cancelled2); });
+    std::vector<std::uint32_t> cancelled2, in_doubt2;
+    in_parallel([&] { finish(0, slots / 2, cancelled, in_doubt); },
+                [&] { finish(slots / 2, slots, cancelled2, in_doubt2); });
     cancelled.insert(cancelled.end(), cancelled2.begin(), cancelled2.end());
+    in_doubt.insert(in_doubt.end(), in_doubt2.begin(), in_doubt2.end());
   } else {
     run_faces(0, nf, out.vertex, weight);
-    finish(0, slots, cancelled);
+    finish(0, slots, cancelled, in_doubt);
+  }
+  if (!in_doubt.empty()) {
+    // Their weights, counted: the faces of non-zero normal at each (as the sums would have
+    // had them), then the test again with the true weight.
+    std::vector<T> count(slots, T(0));
+    std::vector<char> doubt(slots, 0);
+    for (const std::uint32_t i : in_doubt) doubt[i] = 1;
+    for (std::size_t f = 0; f < nf; ++f) {
+      const std::size_t b = 3 * f;
+      if (!doubt[target[b]] && !doubt[target[b + 1]] && !doubt[target[b + 2]]) continue;
+      if (face_normal(f).sqrnorm() == 0) continue;
+      for (std::size_t c = b; c < b + 3; ++c) count[target[c]] += T(1);
+    }
+    const T tiny = 64 * std::numeric_limits<T>::epsilon();
+    for (const std::uint32_t i : in_doubt) {
+      const Vec sum = out.vertex[i];
+      const T l2 = sum.sqrnorm(), w = count[i];
+      const bool in_range = l2 > std::numeric_limits<T>::min() * T(1e8) &&
+                            l2 < std::numeric_limits<T>::max() * T(1e-8);
+      const Vec u = in_range ? sum * (T(1) / std::sqrt(l2)) : unit(sum);
+      if (u.sqrnorm() > 0 && !(std::sqrt(l2) <= tiny * w)) {
+        out.vertex[i] = u;
+      } else {
+        out.vertex[i] = Vec(0);
+        if (w > 0) cancelled.push_back(i);
+      }
+    }
   }
   if (!cancelled.empty()) {
     // Cancelled sums: the unit normal of the heaviest incident face (the first on ties).
@@ -607,7 +653,11 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
     for (const std::uint32_t i : cancelled) fallback[i] = 1;
     std::vector<T> best(slots, T(-1));
     for (std::size_t f = 0; f < nf; ++f) {
-      const Vec& n = out.face[f];
+      bool touches = false;
+      for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c)
+        touches = touches || fallback[target[c]];
+      if (!touches) continue;
+      const Vec n = face_normal(f);
       if (n.sqrnorm() == 0) continue;
       T w = 1;
       if (want_area) w = T(creases ? area_w[f] : face_geom(t, f, o.face, true, scratch).area_w);

@@ -102,6 +102,10 @@ struct NormalOptions {
   // 1 or 2 (more is taken as 2). Two threads split the faces in halves; sums then round in
   // another order, so results can differ from one thread's in the last bits. Creases: 1.
   int threads = 1;
+  // Whether Normals::face is filled. The vertex normals are the same either way; false saves
+  // a write per face where only the vertex normals are used (Gouraud and Phong shading), and
+  // leaves Normals::face empty.
+  bool face_normals = true;
 };
 
 template <class T>

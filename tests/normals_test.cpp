@@ -570,6 +570,26 @@ TEST(Generators, resolutionForFacesReachesTheCount) {
     }
 }
 
+// Uniform weights on triangles sum no weights: a sum small enough to be in doubt is tested
+// again with its weight counted. Here vertex 0's faces are +z, -z tilted by 3.5e-14 about x,
+// and a zero-area one (weight 0): |sum| is 3.5e-14, above 64 eps times its weight of 2
+// (2.84e-14), so the sum is not cancelled and its direction, +y, is the normal. The
+// corner-count bound, or a weight of 3 for the degenerate face, would call it cancelled and
+// take +z.
+TEST(VertexNormals, nearlyCancelledUniformSumKeepsItsDirection) {
+  const double e = 7e-14;
+  const Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, e}, {2, 0, 0}},
+                         {{0, 1, 2}, {0, 3, 4}, {4, 1, 0}});
+  for (int threads : {1, 2}) {
+    const FaceTable t = face_table(m);
+    Normals<double> n;
+    compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::uniform, 180,
+                                     threads},
+                    n);
+    EXPECT_LE(angle(n.vertex[0], Vec3d(0, 1, 0)), 1e-9) << threads << " threads";
+  }
+}
+
 TEST(VertexNormals, twoThreadsAgreeWithOne) {
   ExactSurface e = make_surface({Surface::torus, 40, true, 5});
   const FaceTable t = face_table(e.mesh);
@@ -1114,4 +1134,35 @@ TEST(VertexNormals, trianglesAfterPolygonsOnTwoThreads) {
   }
   for (std::size_t i = 0; i < one.vertex.size(); ++i)
     EXPECT_LE(angle(one.vertex[i], two.vertex[i]), 1e-14) << "vertex " << i;
+}
+
+// Leaving the face normals out (what Gouraud and Phong ask for) changes no vertex normal by a
+// bit, on the hard cases above and on every mesh file of the suite.
+TEST(VertexNormals, withoutFaceNormalsTheVertexNormalsAreTheSame) {
+  std::vector<Mesh> meshes = {
+      mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}}, {{0, 1, 2}}),
+      mesh_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {1, 2, 0}},
+              {{0, 1, 2}, {0, 2, 3}, {2, 1, 4}}),
+      mesh_of({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 2, 0}}, {{0, 1, 2}, {1, 0, 3}}),
+      mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, 2e-13}, {2, 0, 0}}, {{0, 1, 2}, {0, 3, 4}}),
+      make_surface({Surface::torus, 40, true, 5}).mesh};
+  for (const char* f : {"fix_cube_inconsistent_winding.obj", "fix_flipped_tetra.obj", "fix_nonmanifold_edge.obj", "fix_orphan_copy.obj"})
+    meshes.push_back(read_mesh_file(test_file(f)).mesh);
+  for (const Mesh& m : meshes)
+    for (VertexWeighting w : kAllWeights)
+      for (int threads : {1, 2}) {
+        SCOPED_TRACE(std::string(to_string(w)) + ", " + std::to_string(threads) + " threads");
+        const FaceTable t = face_table(m);
+        NormalOptions o{FaceNormalMethod::newell, w, 180, threads};
+        Normals<double> with, without;
+        Normals<float> with_f, without_f;
+        compute_normals(t, o, with);
+        compute_normals(t, o, with_f);
+        o.face_normals = false;
+        compute_normals(t, o, without);
+        compute_normals(t, o, without_f);
+        EXPECT_TRUE(without.face.empty());
+        EXPECT_EQ(with.vertex, without.vertex);
+        EXPECT_EQ(with_f.vertex, without_f.vertex);
+      }
 }
