@@ -127,9 +127,12 @@ double attenuation(const EyeLight& light, const glm::dvec3& p) {
 }
 
 namespace {
-// x^e for x in [0, 1], e >= 0, with 0^0 = 1 (std::pow agrees; stated for the reader).
+// x^e for a cosine x of unit vectors, e >= 0, with 0^0 = 1. Within kUnitPowerDouble of 1 it
+// is 1, as on the GPU with float's allowance (model.hpp): a rounding above 1 would make
+// x^1e300 inf, below it 0, where the exact value is 1.
 double power(double x, double e) {
-  return e == 0 ? 1.0 : std::pow(x, e);
+  if (e == 0) return 1.0;
+  return x >= 1 - kUnitPowerDouble ? 1.0 : std::pow(std::max(x, 0.0), e);
 }
 }  // namespace
 
@@ -137,7 +140,7 @@ double spot_factor(const EyeLight& light, const glm::dvec3& l) {
   if (!light.spot) return 1;
   const double c = -glm::dot(l, light.spot_direction);
   if (c < spot_edge_cos(light.spot_cos_cutoff, kSpotEdgeDouble)) return 0;
-  return power(std::max(c, 0.0), light.spot_exponent);
+  return power(c, light.spot_exponent);
 }
 
 double diffuse_factor(const glm::dvec3& n, const glm::dvec3& l) {
@@ -150,10 +153,10 @@ double specular_factor(Highlight model, const glm::dvec3& n, const glm::dvec3& l
   if (model == Highlight::blinn) {
     const glm::dvec3 h = safe_normalize(l + v);
     if (h == glm::dvec3(0)) return 0;  // l = -v: no halfway vector
-    return power(std::max(glm::dot(n, h), 0.0), shininess);
+    return power(glm::dot(n, h), shininess);
   }
   const glm::dvec3 r = 2 * glm::dot(l, n) * n - l;
-  return power(std::max(glm::dot(r, v), 0.0), shininess);
+  return power(glm::dot(r, v), shininess);
 }
 
 Shade shade(const glm::dvec3& p, const glm::dvec3& n, const Material& m, const Rgba& global_ambient,

@@ -38,6 +38,15 @@ struct EyeLight {
 constexpr double kSpotEdgeDouble = 1e-14;  // some 50 ulps of 1
 constexpr double kSpotEdgeFloat = 1e-6;    // some 16 ulps of 1: 0.08 degrees about a 0 cutoff's axis
 
+// Float's rounding on the GPU (vtk_scene.cpp, lighting/glsl): a point within kAtPointFloat
+// times the scene's largest eye coordinate (mesh box corners, point lights) of a point light
+// or of the eye is at it (l = n, v = n), some 4 ulps, within which float's direction between
+// them is noise; and a cosine of unit vectors within kUnitPowerFloat of 1 is 1 in x^e
+// (unit_power.glsl), so that an exact highlight or spot axis is 1 under any exponent.
+constexpr double kAtPointFloat = 0x1p-22;
+constexpr double kUnitPowerFloat = 1e-6;
+constexpr double kUnitPowerDouble = 1e-14;  // the CPU reference's (model.cpp)
+
 // The least c that is lit: cos(cutoff) less `allowance`, never below 0 (a cutoff just under 90
 // must not reach behind the spot), and 0 itself for a cutoff of 90.
 inline double spot_edge_cos(double cos_cutoff, double allowance) {

@@ -133,7 +133,10 @@ std::string declarations(const ShaderPlan& plan) {
       << arr << ";\nuniform float meshlitSpotExponent" << arr << ";\n";
   side_uniforms(plan.front, "Front", arr, o);
   if (plan.two_sided) side_uniforms(plan.back, "Back", arr, o);
+  // Eye-space distance within which float cannot tell P from a point light or the eye.
+  if (point || specular) o << "uniform float meshlitAtPoint;\n";
   o << glsl::safe_normalize;
+  if (specular || spot) o << glsl::unit_power;
   if (specular)
     o << glsl::view_vector
       << (plan.highlight == Highlight::blinn ? glsl::specular_blinn : glsl::specular_phong);

@@ -219,6 +219,25 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     // large gives the same image (0 for c < 1, 1 for c = 1).
     spot_exp.push_back(l.spot ? std::min(l.spot_exponent, 1e30) : 0.0);
   }
+  // How far apart float can place two points of this scene in eye coordinates: a few ulps of
+  // the largest coordinate among the mesh's box corners and the point lights. The shader takes
+  // P within it of a point light, or of the eye, as at it (point_light_vector.glsl).
+  double reach = 0;
+  auto reach_to = [&reach](const glm::dvec3& q) {
+    reach = std::max({reach, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  };
+  {
+    double b[6];
+    polydata->GetBounds(b);
+    const glm::dmat4 mv = view * model;
+    if (b[0] <= b[1])
+      for (int corner = 0; corner < 8; ++corner)
+        reach_to(glm::dvec3(mv * glm::dvec4(b[corner & 1], b[2 + ((corner >> 1) & 1)],
+                                             b[4 + ((corner >> 2) & 1)], 1)));
+  }
+  for (const EyeLight& l : lights)
+    if (!l.at_infinity) reach_to(l.position);
+  p->SetUniformf("meshlitAtPoint", f(reach * kAtPointFloat));
   set3(p, "meshlitLightPosition", position);
   set4(p, "meshlitLightAttenuation", attenuation);
   set3(p, "meshlitSpotDirection", spot_dir);

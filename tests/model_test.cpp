@@ -163,6 +163,17 @@ TEST(Model, spotEdgeAllowanceStopsAtTheSpotsPlane) {
   EXPECT_EQ(spot_edge_cos(1.7e-7, kSpotEdgeFloat), 0.0);
 }
 
+// An exact axis whose c rounds a few ulps off 1, under an exponent beyond any range: 1, as c
+// is 1 (pow of 1 + 2e-16 was inf, of 1 - 2e-16 was 0). Off the axis by 1e-6 it is 0.
+TEST(Model, spotExponentBeyondRangeOnARoundedAxisIsOne) {
+  const EyeLight s = spot({0, 0, 0}, {0, 0, -1}, 0, 1e300);
+  for (double k : {1 + 2e-16, 1 - 2e-16, 1.0}) {
+    const glm::dvec3 l = -s.spot_direction * k;
+    EXPECT_EQ(spot_factor(s, l), 1) << "c = 1 + " << (k - 1);
+  }
+  EXPECT_EQ(spot_factor(s, light_vector(s, {1e-3, 0, -1000}, {0, 0, 1})), 0);
+}
+
 TEST(Model, spotCutoffZeroLightsOnlyItsAxis) {
   const EyeLight s = spot({0, 0, 0}, {0, 0, -1}, 0, 3);
   EXPECT_EQ(spot_factor(s, light_vector(s, {0, 0, -4}, {0, 0, 1})), 1);

@@ -4,5 +4,5 @@
 float meshlitSpot(vec3 l, vec3 s, float cosCutoff, float exponent) {
   float c = -dot(l, s);
   if (c < cosCutoff) return 0.0;
-  return exponent == 0.0 ? 1.0 : pow(max(c, 0.0), exponent);
+  return meshlitUnitPower(c, exponent);
 }
