@@ -108,9 +108,10 @@ CameraPose resolve_camera(const Camera& camera, const Bounds& b, int width, int 
                      "the camera is too far from its focal point for double precision");
   if (d == glm::dvec3(0))
     throw InputError(file, camera.position ? "camera.position" : "camera.focal_point",
-                     "the camera position is at the focal point");
+                     "the camera position is at the focal point (expected two points apart)");
   if (view_up_parallel(d, pose.view_up))
-    throw InputError(file, "camera.view_up", "view_up is parallel to the view direction");
+    throw InputError(file, "camera.view_up",
+                     "view_up is parallel to the view direction (expected a direction across it)");
 
   // Azimuth, elevation, zoom, in that order.
   glm::dvec3 offset = pose.position - pose.focal_point;

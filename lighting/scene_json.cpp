@@ -5,6 +5,7 @@
 #include <functional>
 #include <initializer_list>
 #include <memory>
+#include <unordered_set>
 
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -328,9 +329,9 @@ class DuplicateKeys {
       case E::key: {
         Container& o = open_.back();
         std::string key = parsed.get<std::string>();
-        if (std::find(o.keys.begin(), o.keys.end(), key) != o.keys.end())
-          throw InputError(*file_, path(key), "the key \"" + key + "\" is given twice");
-        o.keys.push_back(key);
+        if (!o.keys.insert(key).second)
+          throw InputError(*file_, path(key),
+                           "the key \"" + key + "\" is given twice (expected each key once)");
         o.key = std::move(key);
         break;
       }
@@ -344,7 +345,7 @@ class DuplicateKeys {
  private:
   struct Container {
     bool array;
-    std::vector<std::string> keys;  // an object's keys so far (objects here are small)
+    std::unordered_set<std::string> keys;  // an object's keys so far (a hostile one has 1e5)
     std::string key;                // the key being read
     long index;                     // an array's element being read
   };
@@ -429,7 +430,11 @@ Scene parse_scene(const std::string& text, const std::string& file) {
             "two_sided", "global_ambient", "lights", "material", "back_material"});
   Scene s;
   s.file = file;
-  if (n.has("mesh")) s.mesh = n.at("mesh").string();
+  if (n.has("mesh")) {
+    s.mesh = n.at("mesh").string();
+    // open() would stop at a NUL: "evil\u0000.obj" would open "evil", past the extension check.
+    if (s.mesh.find('\0') != std::string::npos) n.at("mesh").fail("a file path without a NUL");
+  }
   if (n.has("size")) {
     const Node sz = n.at("size");
     sz.array(2, 2, "[width, height]");

@@ -15,6 +15,8 @@ target_sources(meshio_tests PRIVATE inspect_test.cpp)
 
 add_executable(lighting_tests scene_test.cpp model_test.cpp camera_unit_test.cpp study_test.cpp)
 target_link_libraries(lighting_tests PRIVATE meshlit::lighting GTest::gtest_main meshlit_warnings)
+# vtkCamera is the oracle of the elevation test (camera_unit_test.cpp).
+target_link_libraries(lighting_tests PRIVATE VTK::RenderingCore)
 # docs/scene.schema.json against the scene reader (keys, defaults, examples), and against data/scenes.
 target_sources(lighting_tests PRIVATE schema_agreement_test.cpp)
 target_link_libraries(lighting_tests PRIVATE nlohmann_json::nlohmann_json)

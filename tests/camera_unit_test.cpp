@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <vtkCamera.h>
+#include <vtkNew.h>
 
 #include "lighting/camera.hpp"
 #include "lighting/scene_json.hpp"
@@ -122,6 +124,37 @@ TEST(CameraFraming, aPointMeshIsFramedAtHalfAUnit) {
   const Scene s = parse_scene("{}", "p.json");
   const CameraPose p = resolve_camera(s.camera, Bounds{{1, 1, 1}, {1, 1, 1}}, 800, 600, s.file);
   EXPECT_NEAR(glm::length(p.position - glm::dvec3(1)), 0.5 / std::sin(15 * 3.14159265358979323846 / 180), 1e-12);
+}
+
+// The contract's elevation is VTK's: `Elevation`, then `OrthogonalizeViewUp`. vtkCamera (the
+// peer the contract names, not meshlit's code) is the oracle: from each camera meshlit resolves
+// without the elevation, VTK's turn must land where meshlit's own does, past 90 degrees too (at
+// 180 the view is upside down: VTK 9.1 orthogonalizes against the up it turned with the camera)
+// and from an iso view, whose up is not perpendicular to the line of sight.
+TEST(CameraFraming, elevationIsVtksElevationThenOrthogonalizedViewUp) {
+  const char* cameras[] = {R"({"view": "front")", R"({"view": "iso")",
+                           R"({"view": "top", "azimuth": 25)",
+                           R"({"view_up": [0, 0, 1], "view": "iso", "azimuth": -40)",
+                           R"({"position": [3, -2, 9], "view_up": [0.3, 1, 0.2])"};
+  for (const char* camera : cameras)
+    for (double elevation : {20.0, 70.0, 120.0, 180.0, -135.0}) {
+      const std::string tail = ", \"elevation\": " + std::to_string(elevation) + "}";
+      SCOPED_TRACE(std::string(camera) + tail);
+      const CameraPose before = pose_of(std::string(camera) + "}");
+      const CameraPose after = pose_of(std::string(camera) + tail);
+      vtkNew<vtkCamera> vtk;
+      vtk->SetFocalPoint(before.focal_point.x, before.focal_point.y, before.focal_point.z);
+      vtk->SetPosition(before.position.x, before.position.y, before.position.z);
+      vtk->SetViewUp(before.view_up.x, before.view_up.y, before.view_up.z);
+      vtk->Elevation(elevation);
+      vtk->OrthogonalizeViewUp();
+      glm::dvec3 position, up;
+      vtk->GetPosition(&position.x);
+      vtk->GetViewUp(&up.x);
+      const double scale = glm::length(before.position - before.focal_point);
+      EXPECT_LT(glm::length(after.position - position), 1e-12 * scale) << "position";
+      expect_near(glm::normalize(after.view_up), up, "view-up");
+    }
 }
 
 TEST(CameraErrors, viewUpAlongTheViewNamesTheSceneFileAndPath) {

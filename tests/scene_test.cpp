@@ -156,6 +156,7 @@ const BadScene kBadScenes[] = {
     {"backgroundOutOfRange", R"({"background": [0, 0, 1.5]})", "background[2]", "in [0, 1]"},
     {"backgroundString", R"({"background": "black"})", "background", "an array of 3 numbers"},
     {"meshNotString", R"({"mesh": 3})", "mesh", "a string"},
+    {"meshWithANul", R"({"mesh": "evil\u0000.obj"})", "mesh", "without a NUL"},
     {"viewAngleTooWide", R"({"camera": {"view_angle": 180}})", "camera.view_angle", "[1, 179]"},
     {"clippingReversed", R"({"camera": {"clipping_range": [10, 1]}})", "camera.clipping_range",
      "0 < near < far"},
@@ -338,6 +339,22 @@ TEST(SceneRead, theSameKeyInTwoObjectsIsFine) {
       "material": {"shininess": 3}, "back_material": {"shininess": 4}})");
   EXPECT_EQ(s.lights[1].frame, LightFrame::object);
   EXPECT_EQ(*s.back_material.shininess, 4);
+}
+
+// A hostile object of 300k keys (3.6 MB, under the 16 MiB limit) with one repeated at the end:
+// the repeat is found in a hash set, not by searching the keys before it (100k keys took 21 s
+// that way; the ctest TIMEOUT is the guard here).
+TEST(SceneRead, aRepeatAmongThreeHundredThousandKeysIsFoundInLinearTime) {
+  std::string text = "{";
+  for (int i = 0; i < 300000; ++i) text += "\"k" + std::to_string(i) + "\": 0, ";
+  text += "\"k0\": 1}";
+  try {
+    parse(text);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "k0");
+    EXPECT_NE(e.cause().find("given twice"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SceneRead, aSceneLargerThan16MiBIsRefused) {
