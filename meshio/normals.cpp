@@ -258,6 +258,133 @@ struct UnionFind {
   }
 };
 
+// One face's use of a file edge: the edge as (lower file vertex, higher), and the face's
+// corners at those two vertices.
+struct EdgeSide {
+  std::uint64_t key;
+  std::uint32_t low, high;
+};
+
+// Up to this many faces on one edge every pair is tested (two is the manifold case); beyond,
+// join_edge_sides sorts them about the edge.
+constexpr std::size_t kPairwiseSides = 32;
+
+// Joins, at both ends of one edge, the corners of every pair of its k faces that smooth(a, b)
+// (on their corners at the lower vertex) accepts, transitively: the union the pairwise loop
+// makes, in O(k log k) for the faces of a fin rather than k^2 / 2 tests.
+//
+// Why that is the same union. smooth() is the arbiter of every join, so nothing is joined that
+// the pairwise loop would not join; what has to be shown is that each pair smooth() accepts
+// ends up joined. Its decision follows the true angle alpha between the two stored normals up
+// to a band: accepted means alpha <= hi, refused means alpha >= lo (derived below from its
+// arithmetic). Each normal is a distance r (its elevation) from the plane perpendicular to the
+// edge, where it has an azimuth phi; by the triangle inequality on the sphere alpha is within
+// r_a + r_b of the circular difference of azimuths. Faces of one edge are planar triangles or
+// near enough, so r is tiny; the others ("off-plane", r > kOffPlane: non-planar polygons) are
+// tested against every face. The rest, sorted by azimuth, are tested with their successor;
+// refused successors are the breaks. An accepted pair not connected along its shorter arc
+// has a break (i, i+1) on it, of gap >= lo - r_i - r_(i+1), while the arc is at most
+// hi + r_a + r_b: so a lies within W = hi - lo + 4 max r of i, and b within W of i + 1, and
+// those pairs are tested at every break (a break joined by then is no break). On a fin the
+// windows hold a few faces.
+template <class Smooth>
+void join_edge_sides(const EdgeSide* s, std::size_t k, const std::vector<Vec3d>& normal,
+                     const Vec3d& edge, double limit, double cos_limit, UnionFind& uf,
+                     Smooth smooth) {
+  auto test = [&](const EdgeSide& a, const EdgeSide& b) {
+    if (uf.find(a.low) == uf.find(b.low) && uf.find(a.high) == uf.find(b.high)) return;
+    if (smooth(a.low, b.low)) {
+      uf.join(a.low, b.low);
+      uf.join(a.high, b.high);
+    }
+  };
+  if (k <= kPairwiseSides) {
+    for (std::size_t a = 0; a < k; ++a)
+      for (std::size_t b = a + 1; b < k; ++b) test(s[a], s[b]);
+    return;
+  }
+  // A degenerate face is smooth with every face: they are all one group then.
+  for (std::size_t a = 0; a < k; ++a)
+    if (normal[a].sqrnorm() == 0) {
+      for (std::size_t b = 0; b < k; ++b)
+        if (b != a) test(s[a], s[b]);
+      return;
+    }
+  // An orthonormal frame about the edge (any axis would do for correctness; the edge's makes
+  // the elevations tiny).
+  Vec3d e = edge;
+  const double el = e.norm();
+  e = el > 0 && std::isfinite(el) ? e / el : Vec3d(0, 0, 1);
+  const int least = std::abs(e[0]) <= std::abs(e[1]) && std::abs(e[0]) <= std::abs(e[2]) ? 0
+                    : std::abs(e[1]) <= std::abs(e[2])                                   ? 1
+                                                                                         : 2;
+  Vec3d axis(0);
+  axis[least] = 1;
+  const Vec3d e1 = OpenMesh::cross(e, axis).normalized(), e2 = OpenMesh::cross(e, e1);
+
+  constexpr double kOffPlane = 1e-5;  // asin(z) <= 1.001 z below it
+  constexpr double kSlack = 1e-9;     // covers the rounding of the frame, atan2, acos, sums
+  std::vector<std::pair<double, std::uint32_t>> sorted;  // (azimuth, side)
+  std::vector<std::uint32_t> off_plane;
+  sorted.reserve(k);
+  double norm_error = 0, max_r = 0;
+  for (std::size_t a = 0; a < k; ++a) {
+    const double len = normal[a].norm();
+    norm_error = std::max(norm_error, std::abs(len - 1));
+    const Vec3d u = normal[a] / len;
+    const double z = std::abs(OpenMesh::dot(u, e));
+    if (!(z <= kOffPlane)) {
+      off_plane.push_back(std::uint32_t(a));
+      continue;
+    }
+    max_r = std::max(max_r, 1.001 * z + kSlack);
+    sorted.emplace_back(std::atan2(OpenMesh::dot(u, e2), OpenMesh::dot(u, e1)), std::uint32_t(a));
+  }
+  for (const std::uint32_t a : off_plane)
+    for (std::size_t b = 0; b < k; ++b)
+      if (b != a) test(s[a], s[b]);
+  const std::size_t m = sorted.size();
+  if (m < 2) return;
+  // smooth()'s band. With |n| = 1 +- eps, the dot product it compares is |a||b| cos alpha
+  // within 1e-15, and |a||b| is 1 within eta = 2 eps + eps^2: accepted by the dot means
+  // cos alpha > cos_limit - 2 eta, refused means < cos_limit + 2 eta; within 1e-9 of the
+  // threshold atan2 of the unit vectors decides, alpha against the limit within 1e-15.
+  const double eps = norm_error + 1e-15, eta = 2 * eps + eps * eps;
+  const double delta = 4 * eta + 1e-13;  // twice the bound, so acos's argument rounds safely
+  const double hi = std::max(std::acos(std::max(-1.0, cos_limit - delta)), limit) + kSlack;
+  const double lo = std::max(0.0, std::min(std::acos(std::min(1.0, cos_limit + delta)), limit) -
+                                      kSlack);
+  const double window = hi - lo + 4 * max_r + kSlack;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> gap(m);  // from sorted[q] to its successor, around the circle
+  for (std::size_t q = 0; q + 1 < m; ++q) gap[q] = sorted[q + 1].first - sorted[q].first;
+  gap[m - 1] = sorted[0].first + 2 * M_PI - sorted[m - 1].first;
+  std::vector<std::size_t> breaks;
+  for (std::size_t q = 0; q < m; ++q) {
+    const EdgeSide &a = s[sorted[q].second], &b = s[sorted[(q + 1) % m].second];
+    if (uf.find(a.low) == uf.find(b.low) && uf.find(a.high) == uf.find(b.high)) continue;
+    if (smooth(a.low, b.low)) {
+      uf.join(a.low, b.low);
+      uf.join(a.high, b.high);
+    } else {
+      breaks.push_back(q);
+    }
+  }
+  for (const std::size_t q : breaks) {
+    // Joined by an earlier window: no longer a break, and joins only ever add.
+    const EdgeSide &i = s[sorted[q].second], &i1 = s[sorted[(q + 1) % m].second];
+    if (uf.find(i.low) == uf.find(i1.low) && uf.find(i.high) == uf.find(i1.high)) continue;
+    double left = 0;
+    for (std::size_t i = 0, a = q; i < m && left <= window;
+         ++i, a = (a + m - 1) % m, left += gap[a]) {
+      double right = 0;
+      for (std::size_t j = 0, b = (q + 1) % m; j < m && right <= window;
+           ++j, right += gap[b], b = (b + 1) % m)
+        if (a != b) test(s[sorted[a].second], s[sorted[b].second]);
+    }
+  }
+}
+
 // Assigns corner_slot/slot_vertex: corners at one file vertex that are connected across edges
 // whose faces' normals differ by at most the crease angle share a slot. `corner_file` is each
 // corner's file vertex (t.corner_vertex itself when the table has no copies).
@@ -296,36 +423,34 @@ void crease_slots(const FaceTable& t, const std::uint32_t* corner_file, double c
     // The file's edges: every face's edges as pairs of file vertices, sorted so that the faces
     // on one edge (two, or more on a non-manifold edge, in either direction) come together.
     // Each pair of them that is smooth joins its corners at both ends of the edge.
-    struct Side {
-      std::uint64_t key;       // (lower file vertex, higher)
-      std::uint32_t low, high;  // this face's corners at them
-    };
-    std::vector<Side> sides(nc);
+    std::vector<EdgeSide> sides(nc);
     for (std::size_t f = 0; f < t.face_count(); ++f) {
       const std::uint32_t b = t.face_start[f], e = t.face_start[f + 1];
       for (std::uint32_t c = b; c < e; ++c) {
         const std::uint32_t n = c + 1 == e ? b : c + 1;
         const std::uint32_t u = corner_file[c], w = corner_file[n];
-        sides[c] = u < w ? Side{(std::uint64_t(u) << 32) | w, c, n}
-                         : Side{(std::uint64_t(w) << 32) | u, n, c};
+        sides[c] = u < w ? EdgeSide{(std::uint64_t(u) << 32) | w, c, n}
+                         : EdgeSide{(std::uint64_t(w) << 32) | u, n, c};
       }
     }
     std::sort(sides.begin(), sides.end(),
-              [](const Side& a, const Side& b) { return a.key < b.key; });
+              [](const EdgeSide& a, const EdgeSide& b) { return a.key < b.key; });
+    std::vector<Vec3d> normal;
     for (std::size_t i = 0; i < nc;) {
       std::size_t j = i + 1;
       while (j < nc && sides[j].key == sides[i].key) ++j;
-      // Every pair (quadratic in the faces on one edge: two, except on a non-manifold edge).
-      for (std::size_t a = i; a < j; ++a)
-        for (std::size_t b = a + 1; b < j; ++b) {
-          if (uf.find(sides[a].low) == uf.find(sides[b].low) &&
-              uf.find(sides[a].high) == uf.find(sides[b].high))
-            continue;
-          if (smooth(sides[a].low, sides[b].low)) {
-            uf.join(sides[a].low, sides[b].low);
-            uf.join(sides[a].high, sides[b].high);
-          }
+      const std::size_t k = j - i;
+      Vec3d edge(0);
+      if (k > kPairwiseSides) {
+        normal.resize(k);
+        for (std::size_t a = 0; a < k; ++a) {
+          const auto& n = out.face[corner_face[sides[i + a].low]];
+          normal[a] = Vec3d(n[0], n[1], n[2]);
         }
+        // A copy sits where its file vertex does: the mesh's points give the file's edge.
+        edge = t.points[t.corner_vertex[sides[i].high]] - t.points[t.corner_vertex[sides[i].low]];
+      }
+      join_edge_sides(&sides[i], k, normal, edge, limit, cos_limit, uf, smooth);
       i = j;
     }
   }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -1165,4 +1166,198 @@ TEST(VertexNormals, withoutFaceNormalsTheVertexNormalsAreTheSame) {
         EXPECT_EQ(with.vertex, without.vertex);
         EXPECT_EQ(with_f.vertex, without_f.vertex);
       }
+}
+
+// ------------------------------------------------------------------------------- fins (creases)
+//
+// Many faces on one edge (a fin): the crease grouping is the union over every pair of faces on
+// an edge that the crease test accepts. The code tests a few faces pairwise and sorts larger
+// fins about their edge; either way the slots must be the pairwise ones exactly, near the
+// threshold too.
+
+namespace {
+
+// The crease test of compute_normals, as it decides: the dot product of the stored normals,
+// atan2 within 1e-9 of the threshold, and a degenerate face smooth with any. Equal slots need
+// the very rule, not just the angle: pairs at the threshold are decided by rounding.
+bool smooth_pair(const Vec3d& a, const Vec3d& b, double crease_degrees) {
+  if (a.sqrnorm() == 0 || b.sqrnorm() == 0) return true;
+  const double limit = crease_degrees * M_PI / 180, cos_limit = std::cos(limit);
+  const double d = OpenMesh::dot(a, b);
+  if (d > cos_limit + 1e-9) return true;
+  if (d < cos_limit - 1e-9) return false;
+  return angle_between(a, b) <= limit;
+}
+
+// Every pair of faces, every pair of their edges naming the same two file vertices: joins
+// their corners at both ends where smooth. Returns each corner's group (its least corner).
+template <class T>
+std::vector<std::uint32_t> pairwise_crease_groups(const FaceTable& t, const Normals<T>& n,
+                                                  double crease_degrees) {
+  const std::size_t nc = t.corner_vertex.size();
+  std::vector<std::uint32_t> parent(nc);
+  for (std::uint32_t c = 0; c < nc; ++c) parent[c] = c;
+  std::function<std::uint32_t(std::uint32_t)> root = [&](std::uint32_t c) {
+    return parent[c] == c ? c : parent[c] = root(parent[c]);
+  };
+  auto join = [&](std::uint32_t a, std::uint32_t b) {
+    a = root(a);
+    b = root(b);
+    parent[std::max(a, b)] = std::min(a, b);
+  };
+  auto file = [&](std::uint32_t c) { return t.file_vertex_of(t.corner_vertex[c]); };
+  const std::size_t nf = t.face_count();
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::size_t g = f + 1; g < nf; ++g) {
+      const Vec3d a(n.face[f][0], n.face[f][1], n.face[f][2]);
+      const Vec3d b(n.face[g][0], n.face[g][1], n.face[g][2]);
+      if (!smooth_pair(a, b, crease_degrees)) continue;
+      for (std::uint32_t c = t.face_start[f]; c < t.face_start[f + 1]; ++c) {
+        const std::uint32_t c2 = c + 1 == t.face_start[f + 1] ? t.face_start[f] : c + 1;
+        for (std::uint32_t d = t.face_start[g]; d < t.face_start[g + 1]; ++d) {
+          const std::uint32_t d2 = d + 1 == t.face_start[g + 1] ? t.face_start[g] : d + 1;
+          if (file(c) == file(d) && file(c2) == file(d2)) {
+            join(c, d);
+            join(c2, d2);
+          } else if (file(c) == file(d2) && file(c2) == file(d)) {
+            join(c, d2);
+            join(c2, d);
+          }
+        }
+      }
+    }
+  std::vector<std::uint32_t> group(nc);
+  for (std::uint32_t c = 0; c < nc; ++c) group[c] = root(c);
+  return group;
+}
+
+// The slots are the groups, one for one.
+void expect_slots_are_groups(const std::vector<std::uint32_t>& slot,
+                             const std::vector<std::uint32_t>& group) {
+  ASSERT_EQ(slot.size(), group.size());
+  std::map<std::uint32_t, std::uint32_t> slot_group, group_slot;
+  std::size_t wrong = 0;
+  for (std::size_t c = 0; c < slot.size(); ++c) {
+    const auto s = slot_group.emplace(slot[c], group[c]).first;
+    const auto g = group_slot.emplace(group[c], slot[c]).first;
+    if (s->second != group[c] || g->second != slot[c]) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0u) << "corners whose slot is not their pairwise group";
+}
+
+// A fin of `faces` triangles (and a few non-planar quads) on the edge from file vertex 0 to 1,
+// wound either way, their normals at random azimuths about the edge, some at the crease angle
+// from another within rounding (1e-7 .. 0 radians off), some repeated, some degenerate (apex
+// on the edge). Each face has apexes of its own.
+LoadedMesh random_fin(std::mt19937& rng, int faces, double crease_degrees, bool axis_aligned) {
+  std::uniform_real_distribution<double> u(-1, 1), turn(-M_PI, M_PI);
+  std::uniform_int_distribution<int> kind(0, 19);
+  const Vec3d p1 = axis_aligned ? Vec3d(0, 0, 1) : Vec3d(u(rng), u(rng), u(rng) + 2);
+  const Vec3d dir = p1.normalized();
+  const Vec3d e1 = OpenMesh::cross(dir, std::abs(dir[0]) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0))
+                       .normalized(),
+              e2 = OpenMesh::cross(dir, e1);
+  std::vector<std::array<double, 3>> points{{0, 0, 0}, {p1[0], p1[1], p1[2]}};
+  std::vector<std::vector<int>> list;
+  auto add = [&](const Vec3d& p) {
+    points.push_back({p[0], p[1], p[2]});
+    return int(points.size()) - 1;
+  };
+  std::vector<double> azimuths;
+  const double offsets[] = {1e-7, -1e-7, 1e-8, -1e-8, 1e-9, -1e-9, 1e-12, -1e-12, 0};
+  for (int i = 0; i < faces; ++i) {
+    double a = turn(rng);
+    const int k = kind(rng);
+    if (!azimuths.empty() && k < 8) {  // at the crease angle from an earlier face
+      const double from = azimuths[std::size_t(rng() % azimuths.size())];
+      a = from + (k % 2 ? 1 : -1) * crease_degrees * M_PI / 180 + offsets[rng() % 9];
+    } else if (!azimuths.empty() && k < 10) {  // the same azimuth again
+      a = azimuths[std::size_t(rng() % azimuths.size())];
+    }
+    azimuths.push_back(a);
+    const double along = 0.5 + 0.4 * u(rng);
+    const Vec3d foot = p1 * along;
+    const bool flip = rng() % 2;
+    if (k == 10) {  // degenerate: the apex on the edge
+      const int apex = add(foot);
+      list.push_back(flip ? std::vector<int>{1, 0, apex} : std::vector<int>{0, 1, apex});
+    } else if (k == 11) {  // a non-planar quad: its normal leans along the edge
+      const Vec3d out = e1 * std::cos(a) + e2 * std::sin(a);
+      const int q2 = add(p1 + out + dir * (0.3 * u(rng)));
+      const int q3 = add(out * 0.7 + e2 * (0.2 * u(rng)));
+      list.push_back(flip ? std::vector<int>{1, 0, q3, q2} : std::vector<int>{0, 1, q2, q3});
+    } else {
+      const int apex = add(foot + (e1 * std::cos(a) + e2 * std::sin(a)) * (0.5 + std::abs(u(rng))));
+      list.push_back(flip ? std::vector<int>{1, 0, apex} : std::vector<int>{0, 1, apex});
+    }
+  }
+  return mesh_from_polygons(points, list, "fin");
+}
+
+template <class T>
+void expect_fins_match_pairwise(int min_faces, int max_faces, int fins, unsigned seed) {
+  std::mt19937 rng(seed);
+  const double creases[] = {30, 60, 90, 0, 1, 179, 0.001, 45.5};
+  for (int i = 0; i < fins; ++i) {
+    const int faces = min_faces + int(rng() % unsigned(max_faces - min_faces + 1));
+    const double crease = creases[rng() % 8];
+    const bool axis_aligned = rng() % 2;
+    SCOPED_TRACE("fin " + std::to_string(i) + ": " + std::to_string(faces) + " faces, crease " +
+                 std::to_string(crease) + (axis_aligned ? ", edge along z" : ""));
+    const LoadedMesh m = random_fin(rng, faces, crease, axis_aligned);
+    const FaceTable t = face_table(m, true);
+    ASSERT_FALSE(t.file_vertex.empty()) << "a fin has copies";
+    Normals<T> n;
+    compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::uniform, crease}, n);
+    expect_slots_are_groups(n.corner_slot, pairwise_crease_groups(t, n, crease));
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+}  // namespace
+
+TEST(FileVertexNormals, smallRandomFinsAreCreasedAsEveryPairwiseTestSays) {
+  expect_fins_match_pairwise<double>(3, 40, 400, 1);
+  expect_fins_match_pairwise<float>(3, 40, 400, 2);
+}
+
+// Past the pairwise count the faces are sorted about the edge: the same slots.
+TEST(FileVertexNormals, largeRandomFinsAreCreasedAsEveryPairwiseTestSays) {
+  expect_fins_match_pairwise<double>(33, 400, 60, 3);
+  expect_fins_match_pairwise<float>(33, 400, 60, 4);
+}
+
+// 300000 triangles on one edge, all the way around it (the hostile-input hunt's fin): every
+// pair of them was tested, 100000 took 33 s. Two fins: a full turn, where at 30 degrees every
+// corner at the edge is in one group; and two arcs of 60 degrees, 60 apart, two groups. Not
+// timed: LargeInput.* runs under ctest's TIMEOUT of 20 s, far below the pairwise test's minutes.
+TEST(LargeInput, aFinOf300kTrianglesIsCreasedInLinearTime) {
+  const int n = 300'000;
+  for (const bool two_arcs : {false, true}) {
+    SCOPED_TRACE(two_arcs ? "two arcs" : "a full turn");
+    std::vector<std::array<double, 3>> points{{0, 0, 0}, {0, 0, 1}};
+    std::vector<std::vector<int>> faces;
+    for (int i = 0; i < n; ++i) {
+      const double a = two_arcs ? (i % 2 ? M_PI : 0) + M_PI / 3 * i / n : 2 * M_PI * i / n;
+      points.push_back({std::cos(a), std::sin(a), 0.5});
+      faces.push_back({0, 1, i + 2});
+    }
+    const LoadedMesh m = mesh_from_polygons(points, faces, "fin");
+    const FaceTable t = face_table(m, true);
+    Normals<double> nd;
+    Normals<float> nf;
+    compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::uniform, 30}, nd);
+    compute_normals(t, NormalOptions{FaceNormalMethod::newell, VertexWeighting::uniform, 30}, nf);
+    EXPECT_EQ(nd.corner_slot, nf.corner_slot);
+    const std::size_t groups = two_arcs ? 2 : 1;
+    EXPECT_EQ(nd.vertex.size(), std::size_t(n + 2) + 2 * (groups - 1));
+    std::set<std::uint32_t> at0, at1;
+    for (std::size_t c = 0; c < t.corner_vertex.size(); ++c) {
+      const std::uint32_t v = t.file_vertex_of(t.corner_vertex[c]);
+      if (v == 0) at0.insert(nd.corner_slot[c]);
+      if (v == 1) at1.insert(nd.corner_slot[c]);
+    }
+    EXPECT_EQ(at0.size(), groups);
+    EXPECT_EQ(at1.size(), groups);
+  }
 }
