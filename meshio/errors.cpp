@@ -1,6 +1,13 @@
 #include "meshio/errors.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <string>
 
 namespace meshlit {
 
@@ -27,7 +34,9 @@ InputError::InputError(std::string file, std::string place, std::string cause)
       place_(std::move(place)),
       cause_(std::move(cause)) {}
 
-std::size_t available_memory() {
+namespace {
+
+std::size_t meminfo_available() {
   std::FILE* f = std::fopen("/proc/meminfo", "r");
   if (!f) return 0;
   char line[256];
@@ -36,6 +45,58 @@ std::size_t available_memory() {
     if (std::sscanf(line, "MemAvailable: %zu kB", &kb) == 1) break;
   std::fclose(f);
   return kb * 1024;
+}
+
+// What RLIMIT_AS (ulimit -v) leaves of this process's address space; SIZE_MAX when unlimited.
+std::size_t address_space_left() {
+  rlimit r{};
+  if (::getrlimit(RLIMIT_AS, &r) != 0 || r.rlim_cur == RLIM_INFINITY) return SIZE_MAX;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  unsigned long long pages = 0;
+  const bool read = f && std::fscanf(f, "%llu", &pages) == 1;
+  if (f) std::fclose(f);
+  if (!read) return SIZE_MAX;
+  const unsigned long long used = pages * static_cast<unsigned long long>(::sysconf(_SC_PAGESIZE));
+  return used >= r.rlim_cur ? 0 : std::size_t(r.rlim_cur - used);
+}
+
+// What the cgroup (v2) this process is in leaves below its memory.max; SIZE_MAX when there is
+// no such limit (containers and systemd units set one that MemAvailable does not show).
+std::size_t cgroup_left() {
+  std::FILE* f = std::fopen("/proc/self/cgroup", "r");
+  if (!f) return SIZE_MAX;
+  char line[4096];
+  std::string path;
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, "0::", 3) == 0) {
+      path = line + 3;
+      while (!path.empty() && (path.back() == '\n' || path.back() == '\r')) path.pop_back();
+      break;
+    }
+  std::fclose(f);
+  if (path.empty()) return SIZE_MAX;
+  auto number = [](const std::string& file, unsigned long long& v) {
+    std::FILE* g = std::fopen(file.c_str(), "r");
+    if (!g) return false;
+    const bool ok = std::fscanf(g, "%llu", &v) == 1;  // "max" reads as no number: no limit
+    std::fclose(g);
+    return ok;
+  };
+  unsigned long long max = 0, current = 0;
+  const std::string dir = "/sys/fs/cgroup" + path;
+  if (!number(dir + "/memory.max", max) || !number(dir + "/memory.current", current))
+    return SIZE_MAX;
+  return current >= max ? 0 : std::size_t(max - current);
+}
+
+}  // namespace
+
+std::size_t available_memory() {
+  const std::size_t machine = meminfo_available();
+  const std::size_t limit = std::min(address_space_left(), cgroup_left());
+  if (limit == SIZE_MAX) return machine;
+  // At least 1: 0 means "unknown" to the callers, who would then not refuse anything.
+  return std::max<std::size_t>(1, machine == 0 ? limit : std::min(machine, limit));
 }
 
 }  // namespace meshlit

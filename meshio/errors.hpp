@@ -44,8 +44,9 @@ class OutputError : public std::runtime_error {
   std::string file_;
 };
 
-// Memory the machine has available now, in bytes (MemAvailable; 0 when unknown), for the
-// limits that refuse work instead of exhausting it.
+// Memory this process can still have, in bytes, for the limits that refuse work instead of
+// exhausting it: the machine's MemAvailable, less where the process's address-space limit
+// (RLIMIT_AS, ulimit -v) or its cgroup's memory.max leaves less. 0 when none is known.
 std::size_t available_memory();
 
 // Exit codes shared by every meshlit command (documented in README.md).

@@ -333,6 +333,10 @@ output_test(out_shotKilledLeavesNothing "cli;osmesa" "for w in 0.1 0.2 0.3 0.4 0
 output_test(out_shotDumpShadersWritten "cli;osmesa" "${shot} ${cube} --size 32x24 --dump-shaders new/sh -o x.png && test -s new/sh/vertex.glsl && test -s new/sh/fragment.glsl && cd new/sh && ${only} 'fragment.glsl vertex.glsl '")
 output_test(out_shotDumpShadersFlatHasGeometry "cli;osmesa" "${shot} ${cube} --size 32x24 --shading flat --dump-shaders sh -o x.png && grep -q gl_PrimitiveIDIn sh/geometry.glsl && cd sh && ${only} 'fragment.glsl geometry.glsl vertex.glsl '")
 output_test(out_shotDumpShadersFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/sh: cannot create the folder: Not a directory' ${shot} ${cube} --size 32x24 --dump-shaders f/sh -o x.png && ${only} 'f '")
+# A legal 16384x16384 image needs some 12 GiB: under a 2 GB address-space limit (ulimit -v) it
+# is refused with the one line of the memory check, not a VTK allocation error and bad_alloc.
+# Label addresslimit: a sanitizer's shadow memory does not fit such a limit (.ci/run skips it).
+output_test(out_shotImageBeyondTheAddressSpaceLimit "cli;osmesa;addresslimit" "(ulimit -v 2000000; ${expect} 4 'MiB are available' ${shot} ${cube} --size 16384x16384 -o x.png) && ${only} ''")
 output_test(out_shotDumpShadersUnwritable "cli;osmesa" "mkdir sh && (ulimit -f 1; trap '' XFSZ; ${expect} 1 'sh/vertex.glsl: cannot write: File too large' ${shot} ${cube} --size 32x24 --dump-shaders sh -o x.png) && ${only} 'sh ' && test -z \"$(ls -A sh)\"")
 output_test(out_studyFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/s: cannot create the folder: Not a directory' env -u DISPLAY $<TARGET_FILE:meshlit-study> --quick --out f/s && ${only} 'f '")
 add_test(NAME app_screenshotUnwritable COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" ${expect} 1 "nope/x.png: cannot create: No such file or directory"
