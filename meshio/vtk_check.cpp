@@ -1020,18 +1020,54 @@ class Vtp {
       std::size_t at = 0;
       for (std::uint64_t i = 0; i < nb && u128(out.data.size()) < want; ++i) {
         const u128 n = i + 1 == nb && last ? last : bs;
-        std::string plain(std::size_t(n), '\0');
-        uLongf got = uLongf(n);
-        if (uncompress(reinterpret_cast<Bytef*>(plain.data()), &got,
-                       reinterpret_cast<const Bytef*>(z.data() + at), uLong(sizes[i])) != Z_OK ||
-            got != n)
+        // Only the bytes wanted are kept, streamed through a small buffer: the block size is
+        // the header's claim, and a buffer of it (6 GB for an 8 MB file) was made before a byte
+        // was known to be there. A block wanted whole must give exactly its n bytes.
+        const u128 keep = std::min(n, want - u128(out.data.size()));
+        if (!inflate_prefix(z.data() + at, sizes[i], n, std::size_t(keep), out.data))
           fail(a.at, what + ": compressed block " + std::to_string(i) + " does not decompress to its " +
                          std::to_string(std::uint64_t(n)) + " bytes");
-        out.data += plain;
         at += std::size_t(sizes[i]);
       }
     }
     return out;
+  }
+
+  // Inflates the zlib stream of `size` bytes at `z`, a block of `n` bytes, appending its first
+  // `keep` bytes to `out`. True when they are there and, if keep is all of n, when the stream
+  // gives exactly n bytes and ends. Never holds more than `keep` bytes and a 64 KiB buffer.
+  static bool inflate_prefix(const char* z, std::uint64_t size, u128 n, std::size_t keep,
+                             std::string& out) {
+    z_stream zs{};
+    if (inflateInit(&zs) != Z_OK) return false;
+    struct End {
+      z_stream& s;
+      ~End() { inflateEnd(&s); }
+    } end{zs};
+    char buf[1 << 16];
+    u128 got = 0;
+    const Bytef* next = reinterpret_cast<const Bytef*>(z);
+    std::uint64_t left = size;
+    for (;;) {
+      if (zs.avail_in == 0 && left > 0) {
+        const uInt chunk = uInt(std::min<std::uint64_t>(left, 1u << 30));
+        zs.next_in = const_cast<Bytef*>(next);
+        zs.avail_in = chunk;
+        next += chunk;
+        left -= chunk;
+      }
+      zs.next_out = reinterpret_cast<Bytef*>(buf);
+      zs.avail_out = sizeof buf;
+      const int r = inflate(&zs, Z_NO_FLUSH);
+      if (r != Z_OK && r != Z_STREAM_END && r != Z_BUF_ERROR) return false;
+      const std::size_t produced = sizeof buf - zs.avail_out;
+      if (got < keep) out.append(buf, std::size_t(std::min<u128>(produced, keep - got)));
+      got += produced;
+      if (got > n) return false;
+      if (keep < n && got >= keep) return true;  // the rest of the block is not wanted
+      if (r == Z_STREAM_END) return got == n;
+      if (r == Z_BUF_ERROR && zs.avail_in == 0 && left == 0) return false;  // cut short
+    }
   }
 
   // The array must hold `tuples` tuples; returns the number of values VTK will hold.

@@ -1684,6 +1684,40 @@ TEST(HostileOm, version1FaceCountBeyondTheBytesIsRefusedAtTheHeader) {
                               "3000000000 bytes, but the file has 46 after its header");
 }
 
+// A .vtp of one triangle whose offsets array is zlib-compressed (UInt64 headers): one block
+// said to be `block` bytes, made of `compressed` bytes of 0x01, which are no zlib stream.
+std::string compressed_offsets_vtp(std::uint64_t block, std::size_t compressed) {
+  std::string header;
+  for (std::uint64_t w : {std::uint64_t(1), block, block, std::uint64_t(compressed)})
+    for (int k = 0; k < 8; ++k) header += char(w >> (8 * k) & 0xff);
+  return "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\" "
+         "compressor=\"vtkZLibDataCompressor\">\n<PolyData>\n<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n"
+         "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>\n"
+         "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>\n"
+         "<DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">" +
+         base64(header) + base64(std::string(compressed, '\x01')) +
+         "</DataArray></Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
+// The pre-check made a zero-filled buffer of the block size the header claims before it
+// decompressed a byte, to read 4: an 8 MB file claiming 6e9-byte blocks took 5.96 GB, a 12 MB
+// one ended in std::bad_alloc, with no file or place. A claim of 400 MB (within zlib's 1032
+// to 1 of the 400 kB given) is refused at its first bytes now, the peak barely moved.
+TEST(HostileVtp, compressedBlockSizeIsNotAllocatedFromTheHeader) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the sanitizer's allocator changes what the peak measures";
+#endif
+  ScratchDir dir;
+  const std::string path = dir.file("z.vtp");
+  write_text(path, compressed_offsets_vtp(400'000'000, 400'000));
+  const std::size_t before = peak_rss_bytes();
+  expect_refused_at(path, "line 7",
+                    "Polys offsets: compressed block 0 does not decompress to its 400000000 bytes");
+  const std::size_t rose = peak_rss_bytes() - before;
+  EXPECT_LT(rose, std::size_t(64) << 20) << "the peak rose by " << rose << " bytes";
+}
+
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
 // that appears again later (1 here, though 2 is the first to be met a second time).
 TEST(FaceRules, aFaceNamingVerticesTwiceNamesTheFirstOneThatRecurs) {
