@@ -288,7 +288,10 @@ class Legacy {
           (*ints)[i] = binary_integer(at + i * size_of(k), k);
       }
     } else {
-      if (ints) ints->resize(std::size_t(n));
+      if (ints) {
+        ascii_fits(n, what + ": " + std::to_string(std::uint64_t(n)) + " values are more than the ");
+        ints->resize(std::size_t(n));
+      }
       const Kind read_as = k == Kind::Bit ? Kind::Long : k;
       for (std::size_t i = 0; i < std::size_t(n); ++i) {
         const long long v = ascii_value(read_as, what + " value " + std::to_string(i));
@@ -296,6 +299,15 @@ class Legacy {
       }
     }
     after_array(comps);
+  }
+
+  // The values read are kept in a vector of the declared count, which the count alone must not
+  // size (memory 9 times the file, std::bad_alloc for 1 GB): `n` ASCII values after pos_ need
+  // a separator and a digit each, the last one's separator being the end of the file at worst.
+  void ascii_fits(u128 n, const std::string& cause_start) const {
+    const std::size_t left = s_.size() - pos_;
+    if (2 * n > u128(left) + 1)
+      fail(pos_, cause_start + std::to_string(left) + " bytes left can hold");
   }
 
   void strings(std::size_t n, const std::string& what) {
@@ -488,6 +500,7 @@ class Legacy {
       v.resize(std::size_t(size));
       for (std::size_t i = 0; i < v.size(); ++i) v[i] = binary_integer(data + 4 * i, Kind::Int);
     } else {
+      ascii_fits(u128(size), kw + "'s list size " + std::to_string(size) + " is more values than the ");
       v.resize(std::size_t(size));
       for (std::size_t i = 0; i < v.size(); ++i)
         v[i] = ascii_value(Kind::Int, kw + " value " + std::to_string(i));

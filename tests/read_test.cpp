@@ -1718,6 +1718,43 @@ TEST(HostileVtp, compressedBlockSizeIsNotAllocatedFromTheHeader) {
   EXPECT_LT(rose, std::size_t(64) << 20) << "the peak rose by " << rose << " bytes";
 }
 
+// An ASCII cell list's values were put in a vector of the declared count before one was read:
+// memory 9 times the file, and a 1 GB file ended in std::bad_alloc with neither file nor place.
+// A count the bytes left cannot hold (a value takes a digit and a separator) is refused at once.
+TEST(HostileVtk, asciiListLongerThanTheBytesLeftIsRefusedBeforeReading) {
+  struct Case {
+    const char* name;
+    std::string text;  // before 4 MB of spaces
+    std::string cause;
+  };
+  const std::string head =
+      "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  const std::string head5 =
+      "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  const std::size_t pad = 4'000'000;
+  const Case cases[] = {
+      {"legacyList", head + "POLYGONS 1 3000000\n3 0 1 2",
+       "POLYGONS's list size 3000000 is more values than the " + std::to_string(pad + 8) +
+           " bytes left can hold"},
+      {"version5Offsets", head5 + "POLYGONS 3000000 3\nOFFSETS vtktypeint64\n0 3",
+       "POLYGONS OFFSETS: 3000000 values are more than the " + std::to_string(pad + 4) +
+           " bytes left can hold"},
+      {"version5Connectivity",
+       head5 + "POLYGONS 2 3000000\nOFFSETS vtktypeint64\n0 3000000\nCONNECTIVITY vtktypeint64\n0 1 2",
+       "POLYGONS CONNECTIVITY: 3000000 values are more than the " + std::to_string(pad + 6) +
+           " bytes left can hold"},
+  };
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    const std::string path = dir.file("list.vtk");
+    write_text(path, c.text + std::string(pad, ' '));
+    const std::optional<InputError> e = read_error(path);
+    ASSERT_TRUE(e.has_value()) << c.name;
+    EXPECT_EQ(e->cause(), c.cause) << c.name << ": " << e->what();
+    EXPECT_NE(e->place(), "") << c.name;
+  }
+}
+
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
 // that appears again later (1 here, though 2 is the first to be met a second time).
 TEST(FaceRules, aFaceNamingVerticesTwiceNamesTheFirstOneThatRecurs) {
