@@ -130,6 +130,7 @@ class Legacy {
   std::size_t max_index_at_ = 0;
   u128 values_ = 0;  // values VTK will hold
   std::vector<std::pair<std::size_t, std::size_t>> cuts_;  // METADATA blocks
+  std::map<std::string, std::size_t> cell_sections_;  // where each kind of cell list starts
 
   std::size_t line_of(std::size_t at) const {
     return 1 + std::size_t(std::count(s_.begin(), s_.begin() + std::min(at, s_.size()), '\n'));
@@ -440,6 +441,14 @@ class Legacy {
         have_points_ = true;
       } else if (starts(kw, "vertices") || starts(kw, "lines") || starts(kw, "polygons") ||
                  starts(kw, "triangle_strips")) {
+        // VTK 9.1 reads a second section of one kind in place of the first: the first one's
+        // cells would be lost without a word.
+        const char* kind = starts(kw, "vertices") ? "VERTICES" : starts(kw, "lines") ? "LINES"
+                           : starts(kw, "polygons") ? "POLYGONS" : "TRIANGLE_STRIPS";
+        const auto [first, inserted] = cell_sections_.try_emplace(kind, at);
+        if (!inserted)
+          fail(at, std::string("a second ") + kind + " section (VTK would keep only the last; the first is at line " +
+                       std::to_string(line_of(first->second)) + ")");
         cell_list(w);
       } else if (starts(kw, "cell_data")) {
         const long long n = count("the cell data count");

@@ -971,6 +971,12 @@ const BadCase kBad[] = {
      "cell 1 has 100 points, more than the list has left"},
     {"VtkBinaryHugeCountOnATinyBody", "bad_vtk_binary_huge_count.vtk", "line 5",
      "1000000000 is more than a file of 347 bytes"},
+    // VTK 9.1 keeps the last of two sections of one cell kind: the first one's faces were lost
+    // without a word (the file read as one face, exit 0).
+    {"VtkSecondPolygonsSection", "bad_vtk_two_polygons_sections.vtk", "line 9",
+     "a second POLYGONS section (VTK would keep only the last; the first is at line 7)"},
+    {"VtkSecondTriangleStripsSection", "bad_vtk_two_strips_sections.vtk", "line 9",
+     "a second TRIANGLE_STRIPS section (VTK would keep only the last; the first is at line 7)"},
     // .vtp: VTK 9.1 read past a short base64 block (faces made up, exit 0) and allocated
     // whatever a count said.
     {"VtpBase64ShorterThanItsHeader", "bad_vtp_short_base64.vtp", "line 12",
