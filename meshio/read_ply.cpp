@@ -378,8 +378,14 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     return;
   }
 
-  // The body starts after the line end of end_header's line ("\n", "\r\n" or a lone "\r").
-  PlyBinary in(c.next_line_start(), c.end(), format == "binary_big_endian", b.path());
+  // The body starts after the line end of end_header's line ("\n", "\r\n" or a lone "\r"),
+  // as the header's first line ends: after a lone-CR header a body starting with 0x0A would
+  // otherwise lose that byte to a CRLF that is not there.
+  const std::size_t first_end = bytes.find_first_of("\r\n");
+  const bool lone_cr = first_end != std::string::npos && bytes[first_end] == '\r' &&
+                       (first_end + 1 == bytes.size() || bytes[first_end + 1] != '\n');
+  const char* body = lone_cr && c.line_end() < c.end() && *c.line_end() == '\r' ? c.line_end() + 1 : c.next_line_start();
+  PlyBinary in(body, c.end(), format == "binary_big_endian", b.path());
   for (const PlyElement& e : elements) {
     const bool is_vertex = &e == vertex_el, is_face = &e == face_el, is_strip = &e == strip_el;
     const char* what = e.name.c_str();

@@ -1761,6 +1761,25 @@ TEST(HostileVtk, asciiListLongerThanTheBytesLeftIsRefusedBeforeReading) {
   }
 }
 
+// A binary PLY whose header lines end in a lone CR: the body's first byte, a 0x0A, was taken
+// for the LF of a CRLF after end_header and lost, every value after it read one byte early.
+TEST(PlyLineEnds, binaryBodyAfterALoneCrHeaderKeepsItsFirstByte) {
+  for (const std::string end : {"\r", "\n", "\r\n"}) {
+    std::string h;
+    for (const char* l : {"ply", "format binary_little_endian 1.0", "element vertex 3", "property uchar x",
+                          "property uchar y", "property uchar z", "element face 1",
+                          "property list uchar int vertex_indices", "end_header"})
+      h += std::string(l) + end;
+    const std::string body = std::string("\x0a\0\0\x01\0\0\0\x01\0", 9) + std::string("\x03", 1) +
+                             std::string("\0\0\0\0\x01\0\0\0\x02\0\0\0", 12);
+    const LoadedMesh m = meshlit::read_mesh_bytes(h + body, "ply", "cr_bin.ply");
+    ASSERT_EQ(m.file_vertex_count, 3u);
+    EXPECT_EQ(point(m, 0), Vec3d(10, 0, 0)) << "line ends of " << end.size() << " bytes";
+    EXPECT_EQ(point(m, 1), Vec3d(1, 0, 0));
+    EXPECT_EQ(point(m, 2), Vec3d(0, 1, 0));
+  }
+}
+
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
 // that appears again later (1 here, though 2 is the first to be met a second time).
 TEST(FaceRules, aFaceNamingVerticesTwiceNamesTheFirstOneThatRecurs) {
