@@ -88,10 +88,11 @@ std::vector<BatchItem> read_batch_list(const std::string& list, const std::strin
   std::size_t at = 0;
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) at = 3;  // a UTF-8 byte order mark is not a path
   for (int line = 1; at < text.size(); ++line) {
-    std::size_t end = text.find('\n', at);
+    // Lines end in LF, CRLF or a lone CR (old Mac files), as in the mesh formats' text.
+    std::size_t end = text.find_first_of("\r\n", at);
     if (end == std::string::npos) end = text.size();
     const std::string raw = text.substr(at, end - at);
-    at = end + 1;
+    at = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
     const std::string place = "line " + std::to_string(line);
     if (raw.size() > kMaxListLine)
       throw InputError(list, place,

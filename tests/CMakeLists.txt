@@ -398,6 +398,7 @@ output_test(batch_failingItemsReportedRestWritten "cli;osmesa" "${batch_test} ${
 output_test(batch_shardsMakeTheWholeSet "cli;osmesa" "${batch_test} ${shot} ${batch_data} shards")
 output_test(batch_jobsGiveTheSameFiles "cli;osmesa" "${batch_test} ${shot} ${batch_data} jobs")
 output_test(batch_oneProgramForOnePlan "cli;osmesa" "${batch_test} ${shot} ${batch_data} programs")
+output_test(batch_crOnlyListIsOnePathALine "cli;osmesa" "${batch_test} ${shot} ${batch_data} crLines")
 output_test(batch_unwritableOutputFailsThatItem "cli;osmesa" "${batch_test} ${shot} ${batch_data} unwritable")
 # Usage: exit 2 and one line.
 set(blist ${batch_data}/same-scene.txt)

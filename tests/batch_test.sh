@@ -7,6 +7,7 @@
 #   jobs        --jobs 2 gives the same files, exit 3, one summary with the whole counts
 #   programs    five meshes under one scene build one shader program
 #   unwritable  an output that cannot be written fails that item only
+#   crLines     a list whose lines end in a lone CR (or CRLF) is one path a line, as with LF
 set -u
 shot=$1; data=$2; case=$3; shift 3
 list=$data/list.txt
@@ -95,6 +96,16 @@ unwritable)
     fail "no line for the output: $(cat err.txt)"
   tail -n 1 err.txt | grep -q ": 6 rendered, 3 failed," || fail "summary: $(tail -n 1 err.txt)"
   [ "$(files out)" = "$expected" ] && test -d out/ok_cube.png || fail "wrote: $(files out)"
+  ;;
+crLines)
+  # Was: a CR-only list was one path, "a.off\rb.ply\r", which did not exist.
+  for sep in '\r' '\r\n'; do
+    printf "%s$sep%s$sep" "$data/../ok_cube.off" "$data/../ok_cube_ascii.ply" > list.txt
+    rm -rf out
+    env -u DISPLAY "$shot" --batch list.txt -o out --size 32x24 2>err.txt ||
+      fail "exit $? with $sep: $(cat err.txt)"
+    [ "$(files out)" = "ok_cube.png ok_cube_ascii.png " ] || fail "wrote with $sep: $(files out)"
+  done
   ;;
 *) fail "unknown case $case" ;;
 esac
