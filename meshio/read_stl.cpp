@@ -133,41 +133,81 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
   int in_loop = -1;  // corners seen in the current loop, -1 outside a loop
   bool in_solid = false, ended = false;
   std::size_t loop_line = 0, facet_line = 0;
-  while (c.next_line()) {
-    if (c.at_line_end(false)) continue;
+  // ASCII STL is a stream of words, whatever the lines: a facet may be written on one line,
+  // a vertex's numbers on several. Messages still name the line a word is on.
+  c.next_line();
+  auto at_end = [&] {
+    while (c.at_line_end(false))
+      if (!c.next_line()) return true;
+    return false;
+  };
+  auto truncated = [&] {
+    throw InputError(b.path(), c.place_str(), "truncated ASCII STL: file ends before 'endsolid'");
+  };
+  auto number = [&](const char* what) {
+    if (at_end()) truncated();
+    return c.number(what);
+  };
+  auto keyword_after = [&](const char* first, const char* second) {
+    const std::string next = at_end() ? std::string() : std::string(c.word());
+    if (lowercase(next) != second)
+      c.fail(std::string("expected '") + second + "' after '" + first + "', found '" +
+             (next.empty() ? std::string("end of file") : next) + "'");
+  };
+  auto rest_of_line = [&] {  // a solid's name
+    while (!c.at_line_end(false)) c.word();
+  };
+  const char* numbers_of = nullptr;  // the keyword whose numbers were just read
+  while (!at_end()) {
     // Keywords in any case: some exporters write "SOLID", "FACET NORMAL".
     const std::string_view word = c.word();
     const std::string kw = lowercase(std::string(word));
+    const char* after = numbers_of;
+    numbers_of = nullptr;
     if (kw == "solid") {
       in_solid = true;
+      rest_of_line();
     } else if (kw == "endsolid") {
       ended = true;
       in_solid = false;
-    } else if (kw == "facet" || kw == "endfacet") {
+      rest_of_line();
+    } else if (kw == "facet") {
       if (!in_solid) c.fail("'" + std::string(word) + "' outside 'solid'");
-      facet_line = kw == "facet" ? c.line() : 0;
+      facet_line = c.line();
+      keyword_after("facet", "normal");
+      number("normal x"), number("normal y"), number("normal z");
+      numbers_of = "facet normal";
+    } else if (kw == "endfacet") {
+      if (!in_solid) c.fail("'" + std::string(word) + "' outside 'solid'");
+      facet_line = 0;
     } else if (kw == "outer") {
       if (in_loop >= 0) c.fail("'outer loop' inside a loop");
       in_loop = 0;
       loop_line = c.line();
+      keyword_after("outer", "loop");
     } else if (kw == "vertex") {
       if (in_loop < 0) c.fail("'vertex' outside 'outer loop'");
-      double x = c.number("x coordinate"), y = c.number("y coordinate"),
-             z = c.number("z coordinate");
+      const Place place = c.place();
+      const double x = number("x coordinate"), y = number("y coordinate"), z = number("z coordinate");
       if (in_loop >= 3) c.fail("a facet with more than 3 vertices");
-      v[in_loop++] = w.vertex(x, y, z, c.place());
+      v[in_loop++] = w.vertex(x, y, z, place);
+      numbers_of = "vertex";
     } else if (kw == "endloop") {
       if (in_loop != 3)
         c.fail("a facet with " + std::to_string(std::max(in_loop, 0)) + " vertices, expected 3");
       // The face is where its facet starts (a loop without one, where the loop does).
       b.add_face(v, 3, Place{facet_line ? facet_line : loop_line, 0});
       in_loop = -1;
+    } else if (after && !word.empty() &&
+               (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-' ||
+                word[0] == '+' || word[0] == '.')) {
+      c.fail(std::string("'") + after + "' with a fourth number '" + std::string(word) + "' (" +
+             (after[0] == 'v' ? "a vertex has x y z" : "a normal has x y z") + ")");
     } else {
       c.fail("unexpected '" + std::string(word) + "' in ASCII STL");
     }
   }
-  if (in_loop >= 0 || in_solid || !ended)
-    throw InputError(b.path(), c.place_str(), "truncated ASCII STL: file ends before 'endsolid'");
+  if (in_loop >= 0 || in_solid || !ended) truncated();
 }
 
 }  // namespace meshlit::detail

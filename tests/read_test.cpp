@@ -1761,6 +1761,47 @@ TEST(HostileVtk, asciiListLongerThanTheBytesLeftIsRefusedBeforeReading) {
   }
 }
 
+// ASCII STL is a stream of words: a facet written on one line was dropped without a word (a
+// two-facet file read as one face, exit 0), and words after a keyword's own went unread.
+TEST(StlTokens, aFacetOnOneLineIsRead) {
+  const std::string stl =
+      "solid x\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n"
+      "facet normal 0 0 1\n outer loop vertex 1 0 0\n vertex 1 1 0\n vertex 0 1\n 0 endloop\n"
+      "endfacet endsolid x\n";
+  const LoadedMesh m = meshlit::read_mesh_bytes(stl, "stl", "one_line.stl");
+  EXPECT_EQ(m.mesh.n_faces(), 2u) << joined(m.report.messages);
+  EXPECT_EQ(m.file_vertex_count, 4u);
+  EXPECT_EQ(m.face_line, (std::vector<std::uint32_t>{2, 3}));
+}
+
+TEST(StlTokens, wordsOutOfPlaceAreRefusedWithTheirLine) {
+  struct Case {
+    const char* name;
+    std::string facet;  // the second line on; a whole file around it
+    std::string place, cause;
+  };
+  const Case cases[] = {
+      {"fourthNumber", "facet normal 0 0 1\nouter loop\nvertex 0 0 0 5\n", "line 4",
+       "'vertex' with a fourth number '5' (a vertex has x y z)"},
+      {"facetWithoutNormal", "facet banana\nouter loop\nvertex 0 0 0\n", "line 2",
+       "expected 'normal' after 'facet', found 'banana'"},
+      {"outerWithoutLoop", "facet normal 0 0 1\nouter space\nvertex 0 0 0\n", "line 3",
+       "expected 'loop' after 'outer', found 'space'"},
+      {"normalOfTwoNumbers", "facet normal 0 0\nouter loop\nvertex 0 0 0\n", "line 3",
+       "expected normal z, found 'outer'"},
+  };
+  for (const Case& c : cases) {
+    const std::string stl = "solid x\n" + c.facet + "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n";
+    try {
+      (void)meshlit::read_mesh_bytes(stl, "stl", "words.stl");
+      ADD_FAILURE() << c.name << ": read";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.place(), c.place) << c.name << ": " << e.what();
+      EXPECT_EQ(e.cause(), c.cause) << c.name << ": " << e.what();
+    }
+  }
+}
+
 // A binary PLY whose header lines end in a lone CR: the body's first byte, a 0x0A, was taken
 // for the LF of a CRLF after end_header and lost, every value after it read one byte early.
 TEST(PlyLineEnds, binaryBodyAfterALoneCrHeaderKeepsItsFirstByte) {
