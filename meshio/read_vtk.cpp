@@ -9,10 +9,12 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkIdList.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -118,21 +120,35 @@ void read_vtk_bytes(const std::string& bytes, bool xml, MeshBuilder& b) {
     pts->GetPoint(i, p);
     b.add_vertex(p[0], p[1], p[2], Place{0, std::size_t(i), "point"});
   }
+  // The point normals (legacy NORMALS, a .vtp's active PointData Normals) are the file's vertex
+  // normals: each face corner gets its point's, as PLY's per-vertex normals are given, so that
+  // a copy of a vertex keeps its normal too.
+  vtkDataArray* normals = pd->GetPointData() ? pd->GetPointData()->GetNormals() : nullptr;
+  if (normals && (normals->GetNumberOfComponents() != 3 || normals->GetNumberOfTuples() < nv))
+    normals = nullptr;
   std::vector<std::uint32_t> idx;
+  std::vector<Vec3d> fn;
   auto copy_ids = [&](vtkIdType n, const vtkIdType* ids, const Place& place) {
     idx.resize(std::size_t(n));
+    fn.resize(normals ? std::size_t(n) : 0);
     for (vtkIdType k = 0; k < n; ++k) {
       if (ids[k] < 0 || ids[k] >= nv) b.bad_index(ids[k], place);
       idx[std::size_t(k)] = static_cast<std::uint32_t>(ids[k]);
+      if (normals) {
+        double t[3];
+        normals->GetTuple(ids[k], t);
+        fn[std::size_t(k)] = Vec3d(t[0], t[1], t[2]);
+      }
     }
   };
+  auto corner_normals = [&]() { return normals ? fn.data() : nullptr; };
   vtkIdType n;
   const vtkIdType* ids;
   std::size_t cell = 0;
   vtkCellArray* polys = pd->GetPolys();
   for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++cell) {
     copy_ids(n, ids, Place{0, cell, "polygon"});
-    b.add_face(idx.data(), idx.size(), Place{0, cell, "polygon"});
+    b.add_face(idx.data(), idx.size(), Place{0, cell, "polygon"}, corner_normals());
   }
   // Strips have no polygon form: each becomes its triangles, alternating the winding back.
   vtkCellArray* strips = pd->GetStrips();
@@ -141,7 +157,7 @@ void read_vtk_bytes(const std::string& bytes, bool xml, MeshBuilder& b) {
     for (vtkIdType k = 0; k + 2 < n; ++k) {
       const vtkIdType tri[3] = {ids[k], ids[k + 1 + (k & 1)], ids[k + 2 - (k & 1)]};
       copy_ids(3, tri, Place{0, strip, "strip"});
-      b.add_face(idx.data(), 3, Place{0, strip, "strip"});
+      b.add_face(idx.data(), 3, Place{0, strip, "strip"}, corner_normals());
     }
     ++b.report().triangle_strips_split;
     b.note("strip " + std::to_string(strip) + ": " + std::to_string(std::max<vtkIdType>(n - 2, 0)) +

@@ -1821,6 +1821,44 @@ TEST(PlyLineEnds, binaryBodyAfterALoneCrHeaderKeepsItsFirstByte) {
   }
 }
 
+// VTK's point normals (legacy POINT_DATA NORMALS, .vtp PointData Normals) were never taken:
+// "normals": {"vertex": "file"} said the file had none. Each face corner gets its vertex's.
+TEST(VtkNormals, pointNormalsAreTheFilesVertexNormals) {
+  struct Case {
+    const char* name;
+    const char* format;
+    std::string text;
+  };
+  const char* normals = "0 0 1 0 0.6 0.8 0.6 0 0.8 0 0 -1";
+  const Case cases[] = {
+      {"legacy", "vtk",
+       std::string("# vtk DataFile Version 3.0\nn\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+                   "0 0 0 1 0 0 0 1 0 1 1 0\nPOLYGONS 1 4\n3 0 1 2\nTRIANGLE_STRIPS 1 4\n3 1 3 2\n"
+                   "POINT_DATA 4\nNORMALS n float\n") + normals + "\n"},
+      {"xml", "vtp",
+       std::string("<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\">\n<PolyData>\n"
+                   "<Piece NumberOfPoints=\"4\" NumberOfPolys=\"1\" NumberOfStrips=\"1\">\n"
+                   "<PointData Normals=\"n\"><DataArray type=\"Float32\" Name=\"n\" NumberOfComponents=\"3\" "
+                   "format=\"ascii\">") + normals + "</DataArray></PointData>\n"
+                   "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+                   "0 0 0 1 0 0 0 1 0 1 1 0</DataArray></Points>\n"
+                   "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>"
+                   "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>\n"
+                   "<Strips><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">1 3 2</DataArray>"
+                   "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Strips>\n"
+                   "</Piece>\n</PolyData>\n</VTKFile>\n"},
+  };
+  const Vec3d n[4] = {Vec3d(0, 0, 1), Vec3d(0, 0.6f, 0.8f), Vec3d(0.6f, 0, 0.8f), Vec3d(0, 0, -1)};
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    const std::string path = dir.file(std::string("normals.") + c.format);
+    write_text(path, c.text);
+    const LoadedMesh m = meshlit::read_mesh_file(path);
+    EXPECT_EQ(m.file_normals_unusable, "") << c.name;
+    EXPECT_EQ(m.file_corner_normals, (std::vector<Vec3d>{n[0], n[1], n[2], n[1], n[3], n[2]})) << c.name;
+  }
+}
+
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
 // that appears again later (1 here, though 2 is the first to be met a second time).
 TEST(FaceRules, aFaceNamingVerticesTwiceNamesTheFirstOneThatRecurs) {
