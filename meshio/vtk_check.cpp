@@ -130,6 +130,7 @@ class Legacy {
   std::size_t max_index_at_ = 0;
   u128 values_ = 0;  // values VTK will hold
   std::vector<std::pair<std::size_t, std::size_t>> cuts_;  // METADATA blocks
+  std::map<std::string, std::size_t> cell_sections_;  // where each kind of cell list starts
 
   std::size_t line_of(std::size_t at) const {
     return 1 + std::size_t(std::count(s_.begin(), s_.begin() + std::min(at, s_.size()), '\n'));
@@ -288,7 +289,10 @@ class Legacy {
           (*ints)[i] = binary_integer(at + i * size_of(k), k);
       }
     } else {
-      if (ints) ints->resize(std::size_t(n));
+      if (ints) {
+        ascii_fits(n, what + ": " + std::to_string(std::uint64_t(n)) + " values are more than the ");
+        ints->resize(std::size_t(n));
+      }
       const Kind read_as = k == Kind::Bit ? Kind::Long : k;
       for (std::size_t i = 0; i < std::size_t(n); ++i) {
         const long long v = ascii_value(read_as, what + " value " + std::to_string(i));
@@ -296,6 +300,15 @@ class Legacy {
       }
     }
     after_array(comps);
+  }
+
+  // The values read are kept in a vector of the declared count, which the count alone must not
+  // size (memory 9 times the file, std::bad_alloc for 1 GB): `n` ASCII values after pos_ need
+  // a separator and a digit each, the last one's separator being the end of the file at worst.
+  void ascii_fits(u128 n, const std::string& cause_start) const {
+    const std::size_t left = s_.size() - pos_;
+    if (2 * n > u128(left) + 1)
+      fail(pos_, cause_start + std::to_string(left) + " bytes left can hold");
   }
 
   void strings(std::size_t n, const std::string& what) {
@@ -428,6 +441,14 @@ class Legacy {
         have_points_ = true;
       } else if (starts(kw, "vertices") || starts(kw, "lines") || starts(kw, "polygons") ||
                  starts(kw, "triangle_strips")) {
+        // VTK 9.1 reads a second section of one kind in place of the first: the first one's
+        // cells would be lost without a word.
+        const char* kind = starts(kw, "vertices") ? "VERTICES" : starts(kw, "lines") ? "LINES"
+                           : starts(kw, "polygons") ? "POLYGONS" : "TRIANGLE_STRIPS";
+        const auto [first, inserted] = cell_sections_.try_emplace(kind, at);
+        if (!inserted)
+          fail(at, std::string("a second ") + kind + " section (VTK would keep only the last; the first is at line " +
+                       std::to_string(line_of(first->second)) + ")");
         cell_list(w);
       } else if (starts(kw, "cell_data")) {
         const long long n = count("the cell data count");
@@ -488,6 +509,7 @@ class Legacy {
       v.resize(std::size_t(size));
       for (std::size_t i = 0; i < v.size(); ++i) v[i] = binary_integer(data + 4 * i, Kind::Int);
     } else {
+      ascii_fits(u128(size), kw + "'s list size " + std::to_string(size) + " is more values than the ");
       v.resize(std::size_t(size));
       for (std::size_t i = 0; i < v.size(); ++i)
         v[i] = ascii_value(Kind::Int, kw + " value " + std::to_string(i));
@@ -1020,18 +1042,54 @@ class Vtp {
       std::size_t at = 0;
       for (std::uint64_t i = 0; i < nb && u128(out.data.size()) < want; ++i) {
         const u128 n = i + 1 == nb && last ? last : bs;
-        std::string plain(std::size_t(n), '\0');
-        uLongf got = uLongf(n);
-        if (uncompress(reinterpret_cast<Bytef*>(plain.data()), &got,
-                       reinterpret_cast<const Bytef*>(z.data() + at), uLong(sizes[i])) != Z_OK ||
-            got != n)
+        // Only the bytes wanted are kept, streamed through a small buffer: the block size is
+        // the header's claim, and a buffer of it (6 GB for an 8 MB file) was made before a byte
+        // was known to be there. A block wanted whole must give exactly its n bytes.
+        const u128 keep = std::min(n, want - u128(out.data.size()));
+        if (!inflate_prefix(z.data() + at, sizes[i], n, std::size_t(keep), out.data))
           fail(a.at, what + ": compressed block " + std::to_string(i) + " does not decompress to its " +
                          std::to_string(std::uint64_t(n)) + " bytes");
-        out.data += plain;
         at += std::size_t(sizes[i]);
       }
     }
     return out;
+  }
+
+  // Inflates the zlib stream of `size` bytes at `z`, a block of `n` bytes, appending its first
+  // `keep` bytes to `out`. True when they are there and, if keep is all of n, when the stream
+  // gives exactly n bytes and ends. Never holds more than `keep` bytes and a 64 KiB buffer.
+  static bool inflate_prefix(const char* z, std::uint64_t size, u128 n, std::size_t keep,
+                             std::string& out) {
+    z_stream zs{};
+    if (inflateInit(&zs) != Z_OK) return false;
+    struct End {
+      z_stream& s;
+      ~End() { inflateEnd(&s); }
+    } end{zs};
+    char buf[1 << 16];
+    u128 got = 0;
+    const Bytef* next = reinterpret_cast<const Bytef*>(z);
+    std::uint64_t left = size;
+    for (;;) {
+      if (zs.avail_in == 0 && left > 0) {
+        const uInt chunk = uInt(std::min<std::uint64_t>(left, 1u << 30));
+        zs.next_in = const_cast<Bytef*>(next);
+        zs.avail_in = chunk;
+        next += chunk;
+        left -= chunk;
+      }
+      zs.next_out = reinterpret_cast<Bytef*>(buf);
+      zs.avail_out = sizeof buf;
+      const int r = inflate(&zs, Z_NO_FLUSH);
+      if (r != Z_OK && r != Z_STREAM_END && r != Z_BUF_ERROR) return false;
+      const std::size_t produced = sizeof buf - zs.avail_out;
+      if (got < keep) out.append(buf, std::size_t(std::min<u128>(produced, keep - got)));
+      got += produced;
+      if (got > n) return false;
+      if (keep < n && got >= keep) return true;  // the rest of the block is not wanted
+      if (r == Z_STREAM_END) return got == n;
+      if (r == Z_BUF_ERROR && zs.avail_in == 0 && left == 0) return false;  // cut short
+    }
   }
 
   // The array must hold `tuples` tuples; returns the number of values VTK will hold.

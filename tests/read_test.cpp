@@ -971,6 +971,12 @@ const BadCase kBad[] = {
      "cell 1 has 100 points, more than the list has left"},
     {"VtkBinaryHugeCountOnATinyBody", "bad_vtk_binary_huge_count.vtk", "line 5",
      "1000000000 is more than a file of 347 bytes"},
+    // VTK 9.1 keeps the last of two sections of one cell kind: the first one's faces were lost
+    // without a word (the file read as one face, exit 0).
+    {"VtkSecondPolygonsSection", "bad_vtk_two_polygons_sections.vtk", "line 9",
+     "a second POLYGONS section (VTK would keep only the last; the first is at line 7)"},
+    {"VtkSecondTriangleStripsSection", "bad_vtk_two_strips_sections.vtk", "line 9",
+     "a second TRIANGLE_STRIPS section (VTK would keep only the last; the first is at line 7)"},
     // .vtp: VTK 9.1 read past a short base64 block (faces made up, exit 0) and allocated
     // whatever a count said.
     {"VtpBase64ShorterThanItsHeader", "bad_vtp_short_base64.vtp", "line 12",
@@ -1682,6 +1688,175 @@ TEST(HostileOm, version1FaceCountBeyondTheBytesIsRefusedAtTheHeader) {
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->what(), path + ":header: declares 1000000000 faces, which need at least "
                               "3000000000 bytes, but the file has 46 after its header");
+}
+
+// A .vtp of one triangle whose offsets array is zlib-compressed (UInt64 headers): one block
+// said to be `block` bytes, made of `compressed` bytes of 0x01, which are no zlib stream.
+std::string compressed_offsets_vtp(std::uint64_t block, std::size_t compressed) {
+  std::string header;
+  for (std::uint64_t w : {std::uint64_t(1), block, block, std::uint64_t(compressed)})
+    for (int k = 0; k < 8; ++k) header += char(w >> (8 * k) & 0xff);
+  return "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\" "
+         "compressor=\"vtkZLibDataCompressor\">\n<PolyData>\n<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n"
+         "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>\n"
+         "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>\n"
+         "<DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">" +
+         base64(header) + base64(std::string(compressed, '\x01')) +
+         "</DataArray></Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
+// The pre-check made a zero-filled buffer of the block size the header claims before it
+// decompressed a byte, to read 4: an 8 MB file claiming 6e9-byte blocks took 5.96 GB, a 12 MB
+// one ended in std::bad_alloc, with no file or place. A claim of 400 MB (within zlib's 1032
+// to 1 of the 400 kB given) is refused at its first bytes now, the peak barely moved.
+TEST(HostileVtp, compressedBlockSizeIsNotAllocatedFromTheHeader) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the sanitizer's allocator changes what the peak measures";
+#endif
+  ScratchDir dir;
+  const std::string path = dir.file("z.vtp");
+  write_text(path, compressed_offsets_vtp(400'000'000, 400'000));
+  const std::size_t before = peak_rss_bytes();
+  expect_refused_at(path, "line 7",
+                    "Polys offsets: compressed block 0 does not decompress to its 400000000 bytes");
+  const std::size_t rose = peak_rss_bytes() - before;
+  EXPECT_LT(rose, std::size_t(64) << 20) << "the peak rose by " << rose << " bytes";
+}
+
+// An ASCII cell list's values were put in a vector of the declared count before one was read:
+// memory 9 times the file, and a 1 GB file ended in std::bad_alloc with neither file nor place.
+// A count the bytes left cannot hold (a value takes a digit and a separator) is refused at once.
+TEST(HostileVtk, asciiListLongerThanTheBytesLeftIsRefusedBeforeReading) {
+  struct Case {
+    const char* name;
+    std::string text;  // before 4 MB of spaces
+    std::string cause;
+  };
+  const std::string head =
+      "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  const std::string head5 =
+      "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  const std::size_t pad = 4'000'000;
+  const Case cases[] = {
+      {"legacyList", head + "POLYGONS 1 3000000\n3 0 1 2",
+       "POLYGONS's list size 3000000 is more values than the " + std::to_string(pad + 8) +
+           " bytes left can hold"},
+      {"version5Offsets", head5 + "POLYGONS 3000000 3\nOFFSETS vtktypeint64\n0 3",
+       "POLYGONS OFFSETS: 3000000 values are more than the " + std::to_string(pad + 4) +
+           " bytes left can hold"},
+      {"version5Connectivity",
+       head5 + "POLYGONS 2 3000000\nOFFSETS vtktypeint64\n0 3000000\nCONNECTIVITY vtktypeint64\n0 1 2",
+       "POLYGONS CONNECTIVITY: 3000000 values are more than the " + std::to_string(pad + 6) +
+           " bytes left can hold"},
+  };
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    const std::string path = dir.file("list.vtk");
+    write_text(path, c.text + std::string(pad, ' '));
+    const std::optional<InputError> e = read_error(path);
+    ASSERT_TRUE(e.has_value()) << c.name;
+    EXPECT_EQ(e->cause(), c.cause) << c.name << ": " << e->what();
+    EXPECT_NE(e->place(), "") << c.name;
+  }
+}
+
+// ASCII STL is a stream of words: a facet written on one line was dropped without a word (a
+// two-facet file read as one face, exit 0), and words after a keyword's own went unread.
+TEST(StlTokens, aFacetOnOneLineIsRead) {
+  const std::string stl =
+      "solid x\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n"
+      "facet normal 0 0 1\n outer loop vertex 1 0 0\n vertex 1 1 0\n vertex 0 1\n 0 endloop\n"
+      "endfacet endsolid x\n";
+  const LoadedMesh m = meshlit::read_mesh_bytes(stl, "stl", "one_line.stl");
+  EXPECT_EQ(m.mesh.n_faces(), 2u) << joined(m.report.messages);
+  EXPECT_EQ(m.file_vertex_count, 4u);
+  EXPECT_EQ(m.face_line, (std::vector<std::uint32_t>{2, 3}));
+}
+
+TEST(StlTokens, wordsOutOfPlaceAreRefusedWithTheirLine) {
+  struct Case {
+    const char* name;
+    std::string facet;  // the second line on; a whole file around it
+    std::string place, cause;
+  };
+  const Case cases[] = {
+      {"fourthNumber", "facet normal 0 0 1\nouter loop\nvertex 0 0 0 5\n", "line 4",
+       "'vertex' with a fourth number '5' (a vertex has x y z)"},
+      {"facetWithoutNormal", "facet banana\nouter loop\nvertex 0 0 0\n", "line 2",
+       "expected 'normal' after 'facet', found 'banana'"},
+      {"outerWithoutLoop", "facet normal 0 0 1\nouter space\nvertex 0 0 0\n", "line 3",
+       "expected 'loop' after 'outer', found 'space'"},
+      {"normalOfTwoNumbers", "facet normal 0 0\nouter loop\nvertex 0 0 0\n", "line 3",
+       "expected normal z, found 'outer'"},
+  };
+  for (const Case& c : cases) {
+    const std::string stl = "solid x\n" + c.facet + "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n";
+    try {
+      (void)meshlit::read_mesh_bytes(stl, "stl", "words.stl");
+      ADD_FAILURE() << c.name << ": read";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.place(), c.place) << c.name << ": " << e.what();
+      EXPECT_EQ(e.cause(), c.cause) << c.name << ": " << e.what();
+    }
+  }
+}
+
+// A binary PLY whose header lines end in a lone CR: the body's first byte, a 0x0A, was taken
+// for the LF of a CRLF after end_header and lost, every value after it read one byte early.
+TEST(PlyLineEnds, binaryBodyAfterALoneCrHeaderKeepsItsFirstByte) {
+  for (const std::string end : {"\r", "\n", "\r\n"}) {
+    std::string h;
+    for (const char* l : {"ply", "format binary_little_endian 1.0", "element vertex 3", "property uchar x",
+                          "property uchar y", "property uchar z", "element face 1",
+                          "property list uchar int vertex_indices", "end_header"})
+      h += std::string(l) + end;
+    const std::string body = std::string("\x0a\0\0\x01\0\0\0\x01\0", 9) + std::string("\x03", 1) +
+                             std::string("\0\0\0\0\x01\0\0\0\x02\0\0\0", 12);
+    const LoadedMesh m = meshlit::read_mesh_bytes(h + body, "ply", "cr_bin.ply");
+    ASSERT_EQ(m.file_vertex_count, 3u);
+    EXPECT_EQ(point(m, 0), Vec3d(10, 0, 0)) << "line ends of " << end.size() << " bytes";
+    EXPECT_EQ(point(m, 1), Vec3d(1, 0, 0));
+    EXPECT_EQ(point(m, 2), Vec3d(0, 1, 0));
+  }
+}
+
+// VTK's point normals (legacy POINT_DATA NORMALS, .vtp PointData Normals) were never taken:
+// "normals": {"vertex": "file"} said the file had none. Each face corner gets its vertex's.
+TEST(VtkNormals, pointNormalsAreTheFilesVertexNormals) {
+  struct Case {
+    const char* name;
+    const char* format;
+    std::string text;
+  };
+  const char* normals = "0 0 1 0 0.6 0.8 0.6 0 0.8 0 0 -1";
+  const Case cases[] = {
+      {"legacy", "vtk",
+       std::string("# vtk DataFile Version 3.0\nn\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+                   "0 0 0 1 0 0 0 1 0 1 1 0\nPOLYGONS 1 4\n3 0 1 2\nTRIANGLE_STRIPS 1 4\n3 1 3 2\n"
+                   "POINT_DATA 4\nNORMALS n float\n") + normals + "\n"},
+      {"xml", "vtp",
+       std::string("<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\">\n<PolyData>\n"
+                   "<Piece NumberOfPoints=\"4\" NumberOfPolys=\"1\" NumberOfStrips=\"1\">\n"
+                   "<PointData Normals=\"n\"><DataArray type=\"Float32\" Name=\"n\" NumberOfComponents=\"3\" "
+                   "format=\"ascii\">") + normals + "</DataArray></PointData>\n"
+                   "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+                   "0 0 0 1 0 0 0 1 0 1 1 0</DataArray></Points>\n"
+                   "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>"
+                   "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>\n"
+                   "<Strips><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">1 3 2</DataArray>"
+                   "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Strips>\n"
+                   "</Piece>\n</PolyData>\n</VTKFile>\n"},
+  };
+  const Vec3d n[4] = {Vec3d(0, 0, 1), Vec3d(0, 0.6f, 0.8f), Vec3d(0.6f, 0, 0.8f), Vec3d(0, 0, -1)};
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    const std::string path = dir.file(std::string("normals.") + c.format);
+    write_text(path, c.text);
+    const LoadedMesh m = meshlit::read_mesh_file(path);
+    EXPECT_EQ(m.file_normals_unusable, "") << c.name;
+    EXPECT_EQ(m.file_corner_normals, (std::vector<Vec3d>{n[0], n[1], n[2], n[1], n[3], n[2]})) << c.name;
+  }
 }
 
 // Which vertex a face naming several twice is dropped for: the first, in the face's order,
