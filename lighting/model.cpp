@@ -90,8 +90,17 @@ std::vector<EyeLight> eye_lights(const std::vector<Light>& lights, const glm::dm
     if (e.at_infinity) {
       e.direction = direction_through(to_eye, glm::dvec3(l.position));
     } else {
-      const glm::dvec4 p = to_eye * (l.position / l.position.w);
-      e.position = glm::dvec3(p) / p.w;
+      // Scaled by its largest coordinate k first, so that a light near double's largest does
+      // not overflow in the product: to_eye * (p/k, 1/k) is the same point, over w = 1/k.
+      const glm::dvec3 p = glm::dvec3(l.position) / l.position.w;
+      const double k = std::max({1.0, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+      const glm::dvec4 q = to_eye * glm::dvec4(p / k, 1 / k);
+      e.position = glm::dvec3(q) / q.w;
+      // Past double's range in eye coordinates (a frame's transform took it further): the
+      // same direction at 1e300, where its distance already drowns any fall-off but a.
+      if (!std::isfinite(e.position.x) || !std::isfinite(e.position.y) ||
+          !std::isfinite(e.position.z))
+        e.position = safe_normalize(glm::dvec3(q)) * 1e300;
     }
     e.ambient = l.ambient;
     e.diffuse = l.diffuse;
@@ -121,7 +130,10 @@ glm::dvec3 view_vector(const glm::dvec3& p, const glm::dvec3& n) {
 
 double attenuation(const EyeLight& light, const glm::dvec3& p) {
   if (light.at_infinity) return 1;
-  const double d = glm::length(light.position - p);
+  // The length by the largest component first: |1e300 ...|^2 would overflow to inf.
+  const glm::dvec3 to_light = light.position - p;
+  const double m = std::max({std::abs(to_light.x), std::abs(to_light.y), std::abs(to_light.z)});
+  const double d = m > 0 ? m * glm::length(to_light / m) : 0;
   const glm::dvec3& k = light.attenuation;
   return 1 / std::max(k.x + k.y * d + k.z * d * d, 1e-20);
 }

@@ -44,6 +44,9 @@ constexpr double kSpotEdgeFloat = 1e-6;    // some 16 ulps of 1: 0.08 degrees ab
 // them is noise; and a cosine of unit vectors within kUnitPowerFloat of 1 is 1 in x^e
 // (unit_power.glsl), so that an exact highlight or spot axis is 1 under any exponent.
 constexpr double kAtPointFloat = 0x1p-22;
+// A point light farther in eye coordinates than 1e12 times the mesh's reach is drawn as its
+// direction at this distance, with its fall-off over the mesh taken once (vtk_scene.cpp).
+constexpr double kFarLight = 1e30;
 constexpr double kUnitPowerFloat = 1e-6;
 constexpr double kUnitPowerDouble = 1e-14;  // the CPU reference's (model.cpp)
 

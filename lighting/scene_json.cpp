@@ -150,8 +150,6 @@ class Node {
 };
 
 constexpr double kInf = HUGE_VAL;
-// Rendering works in single precision: positions past 1e18 cannot be placed.
-constexpr double kMaxCoordinate = 1e18;
 
 Rgba material_colour(const Node& n) {
   return n.vec<4>(0, 1, "in [0, 1]");
@@ -178,11 +176,13 @@ Light parse_light(const Node& n) {
     l.position = n.at("position").vec<4>(-kInf, kInf, "(x, y, z, w)");
     if (l.position.w == 0 && l.position.x == 0 && l.position.y == 0 && l.position.z == 0)
       n.at("position").fail("a non-zero direction for a light at infinity (w = 0)");
+    // The contract bounds the mesh, not the lights: a point light may be as far as double
+    // holds it once divided through by w (vtk_scene.cpp draws one past 1e30 as the direction
+    // and the fall-off it has over the whole mesh).
     if (l.position.w != 0) {
       const glm::dvec3 p = glm::dvec3(l.position) / l.position.w;
-      if (!(std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate &&
-            std::abs(p.z) <= kMaxCoordinate))
-        n.at("position").fail("a point within 1e18 of the origin (rendering is single precision)");
+      if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
+        n.at("position").fail("x/w, y/w and z/w within double's range (w is too small)");
     }
   }
   if (n.has("frame"))
@@ -445,7 +445,9 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   if (n.has("camera")) s.camera = parse_camera(n.at("camera"));
   if (n.has("transform")) {
     const Node t = n.at("transform");
-    const std::size_t k = t.array(0, 1000, "an array of transform steps");
+    // As many steps as the file holds: the format sets no limit, and the 16 MiB file limit
+    // keeps a hostile list to some 500k cheap matrix products.
+    const std::size_t k = t.array(0, std::size_t(-1), "an array of transform steps");
     for (std::size_t i = 0; i < k; ++i) s.transform.push_back(parse_step(t.at(i)));
     // Each step is valid alone; their product may still leave double (two scales of 1e300)
     // or collapse (two of 1e-300): the normals need M's inverse.

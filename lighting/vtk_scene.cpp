@@ -196,11 +196,50 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   cam->GetFocalPoint(&focal.x);
   cam->GetViewUp(&up.x);
   const glm::dmat4 view = view_matrix(pos, focal, up);
-  const std::vector<EyeLight> lights = eye_lights(scene.lights, view, model);
+  std::vector<EyeLight> lights = eye_lights(scene.lights, view, model);
+  // The largest eye coordinate of the mesh's box corners, the scene's reach: how far apart
+  // float can place a lit point and the eye, or a point light the mesh reaches, is a few ulps
+  // of it. The shader takes P within that of a point light, or of the eye, as at it
+  // (point_light_vector.glsl).
+  double reach = 0;
+  auto reach_to = [&reach](const glm::dvec3& q) {
+    reach = std::max({reach, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  };
+  {
+    double b[6];
+    polydata->GetBounds(b);
+    const glm::dmat4 mv = view * model;
+    if (b[0] <= b[1])
+      for (int corner = 0; corner < 8; ++corner)
+        reach_to(glm::dvec3(mv * glm::dvec4(b[corner & 1], b[2 + ((corner >> 1) & 1)],
+                                             b[4 + ((corner >> 2) & 1)], 1)));
+  }
+  // A point light past 1e12 times the mesh's reach: over the whole mesh its direction and
+  // distance are the same to float's precision (the mesh spans 1e-12 of its distance), and
+  // float could not hold its distance's square (1e20 squared) or its position (past 3e38).
+  // It goes to the GPU as that direction at kFarLight, its fall-off taken once here in double
+  // and folded into its colours.
+  std::vector<double> far_falloff(lights.size(), 1.0);
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    EyeLight& l = lights[i];
+    if (l.at_infinity) continue;
+    const double k = std::max({std::abs(l.position.x), std::abs(l.position.y), std::abs(l.position.z)});
+    if (k > 1e12 * reach) {
+      const glm::dvec3 u = l.position / k;
+      const double d = k * glm::length(u);  // may be inf (a zero coefficient then adds 0, not NaN)
+      const glm::dvec3& a = l.attenuation;
+      const double den = a.x + (a.y > 0 ? a.y * d : 0) + (a.z > 0 ? a.z * d * d : 0);
+      far_falloff[i] = std::isfinite(den) ? 1 / std::max(den, 1e-20) : 0;
+      l.attenuation = glm::dvec3(1, 0, 0);
+      l.position = u * kFarLight;
+    }
+  }
+  p->SetUniformf("meshlitAtPoint", f(reach * kAtPointFloat));
   std::vector<glm::dvec3> position, spot_dir;
   std::vector<glm::dvec4> attenuation;
   std::vector<double> spot_cos, spot_exp, scale;
-  for (const EyeLight& l : lights) {
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const EyeLight& l = lights[i];
     position.push_back(l.at_infinity ? l.direction : l.position);
     // 1/(a + b·d + c·d²) times the colours is the same with all of them, and the 1e-20 floor,
     // divided by s. s is 1 unless a coefficient is past 1e30, so that the GPU works with the
@@ -219,32 +258,20 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     // large gives the same image (0 for c < 1, 1 for c = 1).
     spot_exp.push_back(l.spot ? std::min(l.spot_exponent, 1e30) : 0.0);
   }
-  // How far apart float can place two points of this scene in eye coordinates: a few ulps of
-  // the largest coordinate among the mesh's box corners and the point lights. The shader takes
-  // P within it of a point light, or of the eye, as at it (point_light_vector.glsl).
-  double reach = 0;
-  auto reach_to = [&reach](const glm::dvec3& q) {
-    reach = std::max({reach, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
-  };
-  {
-    double b[6];
-    polydata->GetBounds(b);
-    const glm::dmat4 mv = view * model;
-    if (b[0] <= b[1])
-      for (int corner = 0; corner < 8; ++corner)
-        reach_to(glm::dvec3(mv * glm::dvec4(b[corner & 1], b[2 + ((corner >> 1) & 1)],
-                                             b[4 + ((corner >> 2) & 1)], 1)));
-  }
-  for (const EyeLight& l : lights)
-    if (!l.at_infinity) reach_to(l.position);
   p->SetUniformf("meshlitAtPoint", f(reach * kAtPointFloat));
   set3(p, "meshlitLightPosition", position);
   set4(p, "meshlitLightAttenuation", attenuation);
   set3(p, "meshlitSpotDirection", spot_dir);
   set1(p, "meshlitSpotCosCutoff", spot_cos);
   set1(p, "meshlitSpotExponent", spot_exp);
-  set_material(p, "Front", front, scene.global_ambient, lights, scale);
-  set_material(p, "Back", back, scene.global_ambient, lights, scale);
+  // The colours go divided by the scale, and a far light's times its fall-off (above; a
+  // fall-off of 0 leaves them 0).
+  std::vector<double> colour_scale = scale;
+  for (std::size_t i = 0; i < lights.size(); ++i)
+    if (far_falloff[i] != 1.0)
+      colour_scale[i] = far_falloff[i] > 0 ? scale[i] / far_falloff[i] : HUGE_VAL;
+  set_material(p, "Front", front, scene.global_ambient, lights, colour_scale);
+  set_material(p, "Back", back, scene.global_ambient, lights, colour_scale);
   p->SetUniformi("meshlitMirrored", glm::determinant(glm::dmat3(model)) < 0 ? 1 : 0);
   const glm::dmat3 linear(view * model);
   float mv[9];

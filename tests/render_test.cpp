@@ -437,6 +437,40 @@ TEST(FloatExact, spotExponentBeyondFloatOnItsAxisIsOne) {
   EXPECT_EQ(r.image.at(4, 4), want);
 }
 
+// Point lights far beyond the mesh (the contract bounds the mesh, not the lights): over the
+// plane [-1, 1]^2 their direction is +z and their distance D to 1e-12, so each is the light
+// from +z, d_m n.l = 0.8 plus 0.04 of global ambient (214), times the fall-off 1/(a + b D +
+// c D^2) worked out by hand. Metric: every pixel of the plane's middle equal to the prediction
+// (float could neither hold 1e300 nor square 1e20: 255, 0 or an error before).
+struct FarLightCase {
+  const char* name;
+  const char* light;
+  double falloff;
+};
+const FarLightCase kFarLights[] = {
+    {"at1e25", R"({"position": [0, 0, 1e25, 1]})", 1},
+    {"at1e25WithLinearFalloff", R"({"position": [0, 0, 1e25, 1], "attenuation": [0, 1e-25, 0]})", 1},
+    {"at1e25WithQuadraticFalloff", R"({"position": [0, 0, 1e25, 1], "attenuation": [0, 0, 1]})", 0},
+    {"at1e20WithATinyQuadraticFalloff", R"({"position": [0, 0, 1e20, 1], "attenuation": [0, 0, 2.5e-40]})", 0.4},
+    {"at1e300ByW", R"({"position": [0, 0, 1, 1e-300], "attenuation": [0, 1e-300, 0]})", 1},
+    {"at1e300InTheObjectFrame", R"({"position": [0, 0, 1e300, 1], "frame": "object"})", 1},
+};
+
+TEST(FarLight, isTheLightFromItsDirectionTimesItsFalloff) {
+  for (const FarLightCase& c : kFarLights)
+    for (const char* lighting : {"gpu", "cpu"}) {
+      SCOPED_TRACE(std::string(c.name) + ", " + lighting);
+      const Scene s = with(std::string(R"("shading": "gouraud", "lights": [)") + c.light + "]");
+      test::OffscreenScene drawn(plane(), s, std::string(lighting) == "cpu");
+      Render r;
+      r.image.w = s.width;
+      r.image.h = s.height;
+      r.image.rgb = drawn.rgb();
+      const int want = int(std::lround(255 * (0.04 + 0.8 * c.falloff)));
+      EXPECT_LE(worst_inside(r, want, 60, 100, 45, 75), 0) << "want " << want;
+    }
+}
+
 TEST(SphereImage, directionalLightAtTheCentre) {
   ExactSurface e = make_surface({Surface::sphere, 5, false, 1});
   const LoadedMesh sphere = as_loaded(std::move(e.mesh), "sphere");

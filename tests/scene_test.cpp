@@ -254,8 +254,8 @@ const BadScene kBadScenes[] = {
      "out of the range"},
     {"numberTooBigAtTheTop", "1e999", "(top level)", "out of the range"},
     {"nullValue", R"({"two_sided": null})", "two_sided", "true or false"},
-    {"lightBeyondSinglePrecision", R"({"lights": [{"position": [1e19, 0, 0, 1]}]})",
-     "lights[0].position", "within 1e18"},
+    {"lightBeyondDoubleOnceDividedByW", R"({"lights": [{"position": [1, 0, 0, 1e-320]}]})",
+     "lights[0].position", "within double's range"},
     {"nestedTooDeep",
      "{\"mesh\": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]}", "line 1",
      "nested deeper"},
@@ -355,6 +355,26 @@ TEST(SceneRead, aRepeatAmongThreeHundredThousandKeysIsFoundInLinearTime) {
     EXPECT_EQ(e.place(), "k0");
     EXPECT_NE(e.cause().find("given twice"), std::string::npos) << e.what();
   }
+}
+
+// The contract bounds the mesh's coordinates, not the lights': a point light at 1e19 or at
+// 1e300 (divided through) is a valid scene.
+TEST(SceneRead, aPointLightFarBeyondTheMeshLimitIsRead) {
+  const Scene s = parse(R"({"lights": [{"position": [1e19, 0, 0, 1]}, {"position": [0, 1, 0, 1e-300]}]})");
+  EXPECT_EQ(s.lights[0].position.x, 1e19);
+  EXPECT_EQ(s.lights[1].position.w, 1e-300);
+}
+
+// The format sets no limit on the transform's steps: 5000 turns of 0.072 degrees about z are
+// one full turn.
+TEST(SceneRead, fiveThousandTransformStepsAreRead) {
+  std::string text = "{\"transform\": [";
+  for (int i = 0; i < 5000; ++i) text += std::string(i ? ", " : "") + "{\"rotate\": [0.072, 0, 0, 1]}";
+  const Scene s = parse(text + "]}");
+  ASSERT_EQ(s.transform.size(), 5000u);
+  const glm::dmat4 m = model_matrix(s.transform);
+  EXPECT_NEAR(m[0][0], 1, 1e-9);
+  EXPECT_NEAR(m[0][1], 0, 1e-9);
 }
 
 TEST(SceneRead, aSceneLargerThan16MiBIsRefused) {
