@@ -166,8 +166,8 @@ std::string MainWindow::open_path(const std::string& path, bool quiet) {
     // --mtl only: the scene format's material defaults are OpenGL's, not the mesh file's.
     MaterialOverrides from_file;
     if (use_mtl_ && !mesh->material_library.empty()) {
-      const std::string mtl = (fs::path(mesh_path).parent_path() / mesh->material_library).string();
-      if (fs::exists(mtl)) from_file = read_mtl_file(mtl);
+      const std::string mtl = material_library_path(mesh_path, mesh->material_library);
+      if (!mtl.empty()) from_file = read_mtl_for(mesh_path, mtl);
     }
     scene.material = layered(from_file, scene.material);
     apply_camera_flags(camera_flags_, scene.camera);  // checked in main

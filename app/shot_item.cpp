@@ -143,13 +143,13 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   // it; without, the format's defaults stand (a reference renderer of the format ignores MTL).
   MaterialOverrides from_file;
   if (o.mtl && !mesh.material_library.empty()) {
-    const std::string mtl = (fs::path(mesh_path).parent_path() / mesh.material_library).string();
-    if (fs::exists(mtl))
-      from_file = read_mtl_file(mtl);
+    const std::string mtl = material_library_path(mesh_path, mesh.material_library);
+    if (!mtl.empty())
+      from_file = read_mtl_for(mesh_path, mtl);
     else
       std::fprintf(stderr,
                    "meshlit-shot: %s: material library %s not found; default material used\n",
-                   printable(mesh_path).c_str(), printable(mtl).c_str());
+                   printable(mesh_path).c_str(), printable(mesh.material_library).c_str());
   }
   const Material front = resolve(Material{}, layered(from_file, scene.material));
   const Material back = resolve(front, scene.back_material);

@@ -1,6 +1,9 @@
 #include "lighting/mtl.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <filesystem>
+#include <optional>
 #include <cmath>
 #include <sstream>
 
@@ -45,18 +48,43 @@ MaterialOverrides parse_mtl(const std::string& text, const std::string& name) {
                          kw + ": expected " + std::to_string(n) + " number" + (n > 1 ? "s" : ""));
       return v;
     };
-    auto rgb = [&]() {
-      const std::vector<double> v = numbers(3, 0, 1, "in [0, 1]");
+    // r g b, or r alone (g = b = r), or xyz X Y Z (or X alone); nullopt for a spectral curve.
+    auto rgb = [&]() -> std::optional<Rgba> {
+      std::string rest, first;
+      std::getline(w, rest);
+      std::istringstream r(rest);
+      r >> first;
+      if (first == "spectral") return std::nullopt;
+      const bool xyz = first == "xyz";
+      if (xyz) std::getline(r, rest);  // the numbers after the keyword
+      std::istringstream count(rest);
+      int n = 0;
+      for (std::string t; count >> t;) ++n;
+      w.clear();
+      w.str(rest);  // what numbers() reads
+      std::vector<double> v =
+          numbers(n == 1 ? 1 : 3, 0, xyz ? HUGE_VAL : 1, xyz ? ">= 0" : "in [0, 1]");
+      if (v.size() == 1) v = {v[0], v[0], v[0]};
+      if (xyz) {
+        const double X = v[0], Y = v[1], Z = v[2];
+        v = {3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z,
+             -0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z,
+             0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z};
+        for (double& c : v) c = std::clamp(c, 0.0, 1.0);
+      }
       return Rgba(v[0], v[1], v[2], 1);
     };
+    auto set = [&](std::optional<Rgba>& field) {
+      if (std::optional<Rgba> c = rgb()) field = c;
+    };
     if (kw == "Ka")
-      m.ambient = rgb();
+      set(m.ambient);
     else if (kw == "Kd")
-      m.diffuse = rgb();
+      set(m.diffuse);
     else if (kw == "Ks")
-      m.specular = rgb();
+      set(m.specular);
     else if (kw == "Ke")
-      m.emissive = rgb();
+      set(m.emissive);
     else if (kw == "Ns")
       m.shininess = numbers(1, 0, HUGE_VAL, ">= 0")[0];
     else if (kw == "d") {
@@ -77,6 +105,28 @@ MaterialOverrides parse_mtl(const std::string& text, const std::string& name) {
 
 MaterialOverrides read_mtl_file(const std::string& path) {
   return parse_mtl(read_file_bytes(path), path);
+}
+
+std::string material_library_path(const std::string& obj_path, const std::string& mtllib) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(obj_path).parent_path();
+  auto there = [&](const std::string& name) {
+    std::error_code ec;
+    return !name.empty() && fs::exists(dir / name, ec);
+  };
+  if (there(mtllib)) return (dir / mtllib).string();
+  std::istringstream names(mtllib);
+  for (std::string name; names >> name;)
+    if (there(name)) return (dir / name).string();
+  return "";
+}
+
+MaterialOverrides read_mtl_for(const std::string& obj_path, const std::string& library) {
+  try {
+    return read_mtl_file(library);
+  } catch (const InputError& e) {
+    throw InputError(obj_path, "mtllib", std::string("material library ") + e.what());
+  }
 }
 
 }  // namespace meshlit

@@ -387,6 +387,8 @@ input_test(in_shotSceneDevZero "cli;osmesa" "${expect} 3 '/dev/zero: is not a re
 input_test(in_shotSceneDirectory "cli;osmesa" "mkdir s.json && ${expect} 3 's.json: is a directory' ${shot} ${cube} --scene s.json -o x.png")
 input_test(in_shotMtlFifo "cli;osmesa" "printf 'mtllib m.mtl\\nv 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n' > t.obj && mkfifo m.mtl && ${expect} 3 'm.mtl: is not a regular file (a FIFO)' ${shot} --mtl t.obj -o x.png")
 # Without --mtl the material library is not opened at all: the same FIFO is no error.
+# A library that is there but no file (a hunt: the error named "." alone) is the OBJ's error.
+input_test(in_shotMtlDirectoryIsTheObjsError "cli;osmesa" "printf 'mtllib .\\nv 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n' > t.obj && ${expect} 3 't.obj:mtllib: material library .: is a directory' ${shot} --mtl t.obj -o x.png")
 input_test(in_shotMtlFifoIgnoredWithoutMtl "cli;osmesa" "printf 'mtllib m.mtl\\nv 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n' > t.obj && mkfifo m.mtl && ${expect} 0 '' ${shot} t.obj -o x.png")
 input_test(in_shotSceneOver16MiB "cli;osmesa" "head -c 17825792 /dev/zero | tr '\\0' ' ' > big.json && ${expect} 3 'big.json: is 17825792 bytes, more than the 16 MiB meshlit reads for this kind of file' ${shot} ${cube} --scene big.json -o x.png")
 input_test(in_appFifo app "mkfifo f.obj && xvfb-run -a -s '-screen 0 1280x1024x24' ${expect} 3 'f.obj: is not a regular file (a FIFO)' $<TARGET_FILE:meshlit> --screenshot x.png f.obj")

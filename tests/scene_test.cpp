@@ -1,5 +1,7 @@
 // The scene format: defaults, every field read, every kind of error named by its JSON path.
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -420,6 +422,34 @@ TEST(Mtl, badValuesNameTheLine) {
   }
   EXPECT_THROW(parse_mtl("newmtl a\nKs 1.5 0 0\n", "m.mtl"), InputError);
   EXPECT_THROW(parse_mtl("newmtl a\nNs high\n", "m.mtl"), InputError);
+}
+
+// The MTL format's other colour forms: one number is grey (g = b = r); `xyz` is CIE XYZ, D65
+// white (0.9505, 1, 1.089) being sRGB white and Y alone grey; a spectral curve is not read and
+// leaves the field unset. (A hunt: each was refused.)
+TEST(Mtl, greyXyzAndSpectralColours) {
+  const MaterialOverrides m = parse_mtl(
+      "newmtl a\nKd 0.5\nKs xyz 0.9505 1 1.089\nKa spectral x.rfl 1.0\nKe xyz 0.25\n", "m.mtl");
+  EXPECT_EQ(*m.diffuse, Rgba(0.5, 0.5, 0.5, 1));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR((*m.specular)[k], 1.0, 2e-3) << k;
+  EXPECT_FALSE(m.ambient.has_value());
+  // X = Y = Z = 0.25: the matrix's rows sum to 1.2059, 0.9550 and 0.9088 (then clamped to 1).
+  EXPECT_NEAR(m.emissive->r, 0.25 * (3.2404542 - 1.5371385 - 0.4985314), 1e-12);
+  EXPECT_NEAR(m.emissive->g, 0.25 * (-0.9692660 + 1.8760108 + 0.0415560), 1e-12);
+}
+
+// `mtllib` may name several files; the first that is there beside the OBJ is the library.
+// (A hunt: "a.mtl b.mtl" was taken as one name.)
+TEST(Mtl, libraryIsTheFirstNamedFileThatExists) {
+  const std::string dir = ::testing::TempDir() + "mtllib";
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir + "/b.mtl") << "newmtl x\nKd 1 0 0\n"; }
+  { std::ofstream(dir + "/with space.mtl") << "newmtl y\n"; }
+  const std::string obj = dir + "/m.obj";
+  EXPECT_EQ(material_library_path(obj, "a.mtl b.mtl"), dir + "/b.mtl");
+  EXPECT_EQ(material_library_path(obj, "with space.mtl"), dir + "/with space.mtl");
+  EXPECT_EQ(material_library_path(obj, "a.mtl"), "");
+  EXPECT_EQ(material_library_path(obj, "a.mtl c.mtl"), "");
 }
 
 // The contract's defaults for the fields the render checks never vary: they predict from the
