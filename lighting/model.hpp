@@ -39,15 +39,15 @@ constexpr double kSpotEdgeDouble = 1e-14;  // some 50 ulps of 1
 constexpr double kSpotEdgeFloat = 1e-6;    // some 16 ulps of 1: 0.08 degrees about a 0 cutoff's axis
 
 // Float's rounding on the GPU (vtk_scene.cpp, lighting/glsl): a point within kAtPointFloat
-// times the scene's largest eye coordinate (mesh box corners, point lights) of a point light
-// or of the eye is at it (l = n, v = n), some 4 ulps, within which float's direction between
-// them is noise; and a cosine of unit vectors within kUnitPowerFloat of 1 is 1 in x^e
-// (unit_power.glsl), so that an exact highlight or spot axis is 1 under any exponent.
+// times the mesh's largest eye coordinate (of its box corners) of a point light or of the eye
+// is at it (l = n, v = n), some 4 ulps, within which float's direction between them is noise;
+// and a cosine of unit vectors within kUnitPowerFloat of 1 is 1 in x^e (unit_power.glsl), so
+// that an exact highlight or spot axis is 1 under any exponent.
 constexpr double kAtPointFloat = 0x1p-22;
-// A point light farther in eye coordinates than 1e12 times the mesh's reach is drawn as its
+// A point light farther in eye coordinates than 1e8 times the mesh's reach is drawn as its
 // direction at this distance, with its fall-off over the mesh taken once (vtk_scene.cpp).
 constexpr double kFarLight = 1e30;
-constexpr double kUnitPowerFloat = 1e-6;
+constexpr double kUnitPowerFloat = 0x1p-22;  // 4 ulps below 1
 constexpr double kUnitPowerDouble = 1e-14;  // the CPU reference's (model.cpp)
 
 // The least c that is lit: cos(cutoff) less `allowance`, never below 0 (a cutoff just under 90

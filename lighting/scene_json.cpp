@@ -177,8 +177,8 @@ Light parse_light(const Node& n) {
     if (l.position.w == 0 && l.position.x == 0 && l.position.y == 0 && l.position.z == 0)
       n.at("position").fail("a non-zero direction for a light at infinity (w = 0)");
     // The contract bounds the mesh, not the lights: a point light may be as far as double
-    // holds it once divided through by w (vtk_scene.cpp draws one past 1e30 as the direction
-    // and the fall-off it has over the whole mesh).
+    // holds it once divided through by w (vtk_scene.cpp draws one far beyond the mesh as the
+    // direction and the fall-off it has over the whole mesh).
     if (l.position.w != 0) {
       const glm::dvec3 p = glm::dvec3(l.position) / l.position.w;
       if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
@@ -300,17 +300,20 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 // the callback): after the parser gives up on a number beyond a double, it still says where.
 class DuplicateKeys {
  public:
+  static constexpr long kMaxObjectsInAnArray = 10000;
   explicit DuplicateKeys(const std::string& file)
       : file_(&file), stack_(std::make_shared<std::vector<Container>>()), open_(*stack_) {}
   DuplicateKeys(const DuplicateKeys& o) : file_(o.file_), stack_(o.stack_), open_(*stack_) {}
   DuplicateKeys& operator=(const DuplicateKeys&) = delete;
   // The path of the value being read when the parser stopped: the innermost array's element
   // is one past those counted, since a number is counted only once it has been read.
-  std::string reading_path() const {
+  // (`ahead` 0: the innermost element has been counted already, as an array or object is
+  // when it starts.)
+  std::string reading_path(int ahead = 1) const {
     std::string p;
     for (std::size_t i = 0; i < open_.size(); ++i)
       p += open_[i].array
-               ? "[" + std::to_string(open_[i].index + (i + 1 == open_.size() ? 1 : 0)) + "]"
+               ? "[" + std::to_string(open_[i].index + (i + 1 == open_.size() ? ahead : 0)) + "]"
                : (p.empty() ? "" : ".") + open_[i].key;
     return p.empty() ? "(top level)" : p;
   }
@@ -320,6 +323,13 @@ class DuplicateKeys {
       case E::object_start:
       case E::array_start:
         count_element();
+        // nlohmann's callback parser looks through the enclosing array at every object's end:
+        // an array of n objects costs n^2 (a 16 MiB transform of 800k steps took 4 minutes).
+        // No scene has near this many; refused here, before that cost.
+        if (!open_.empty() && open_.back().array && open_.back().index >= kMaxObjectsInAnArray)
+          throw InputError(*file_, reading_path(0),
+                           "more than " + std::to_string(kMaxObjectsInAnArray) +
+                               " elements in one array (meshlit's own limit)");
         open_.push_back({event == E::array_start, {}, {}, -1});
         break;
       case E::object_end:
@@ -445,8 +455,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   if (n.has("camera")) s.camera = parse_camera(n.at("camera"));
   if (n.has("transform")) {
     const Node t = n.at("transform");
-    // As many steps as the file holds: the format sets no limit, and the 16 MiB file limit
-    // keeps a hostile list to some 500k cheap matrix products.
+    // The format sets no limit; the parse's own, 10000 objects in an array, bounds it.
     const std::size_t k = t.array(0, std::size_t(-1), "an array of transform steps");
     for (std::size_t i = 0; i < k; ++i) s.transform.push_back(parse_step(t.at(i)));
     // Each step is valid alone; their product may still leave double (two scales of 1e300)

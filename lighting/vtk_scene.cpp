@@ -214,8 +214,8 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
         reach_to(glm::dvec3(mv * glm::dvec4(b[corner & 1], b[2 + ((corner >> 1) & 1)],
                                              b[4 + ((corner >> 2) & 1)], 1)));
   }
-  // A point light past 1e12 times the mesh's reach: over the whole mesh its direction and
-  // distance are the same to float's precision (the mesh spans 1e-12 of its distance), and
+  // A point light past 1e8 times the mesh's reach: over the whole mesh its direction and
+  // distance are the same to float's precision (the mesh spans 1e-8 of its distance), and
   // float could not hold its distance's square (1e20 squared) or its position (past 3e38).
   // It goes to the GPU as that direction at kFarLight, its fall-off taken once here in double
   // and folded into its colours.
@@ -224,7 +224,7 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     EyeLight& l = lights[i];
     if (l.at_infinity) continue;
     const double k = std::max({std::abs(l.position.x), std::abs(l.position.y), std::abs(l.position.z)});
-    if (k > 1e12 * reach) {
+    if (k > 1e8 * reach) {
       const glm::dvec3 u = l.position / k;
       const double d = k * glm::length(u);  // may be inf (a zero coefficient then adds 0, not NaN)
       const glm::dvec3& a = l.attenuation;
@@ -258,7 +258,6 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     // large gives the same image (0 for c < 1, 1 for c = 1).
     spot_exp.push_back(l.spot ? std::min(l.spot_exponent, 1e30) : 0.0);
   }
-  p->SetUniformf("meshlitAtPoint", f(reach * kAtPointFloat));
   set3(p, "meshlitLightPosition", position);
   set4(p, "meshlitLightAttenuation", attenuation);
   set3(p, "meshlitSpotDirection", spot_dir);

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdint>
 #include <cstring>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -175,7 +176,16 @@ void read_stl(const std::string& bytes, MeshBuilder& b) {
       if (!in_solid) c.fail("'" + std::string(word) + "' outside 'solid'");
       facet_line = c.line();
       keyword_after("facet", "normal");
-      number("normal x"), number("normal y"), number("normal z");
+      // The facet normal is ignored (normals come from the faces), so only its form is
+      // checked: a number, if beyond double's range (1e400), as the file loaded before.
+      for (const char* what : {"normal x", "normal y", "normal z"}) {
+        if (at_end()) truncated();
+        const std::string w(c.word());
+        char* end = nullptr;
+        (void)std::strtod(w.c_str(), &end);
+        if (w.empty() || end != w.c_str() + w.size())
+          c.fail(std::string("expected ") + what + ", found '" + w + "'");
+      }
       numbers_of = "facet normal";
     } else if (kw == "endfacet") {
       if (!in_solid) c.fail("'" + std::string(word) + "' outside 'solid'");

@@ -1774,6 +1774,15 @@ TEST(StlTokens, aFacetOnOneLineIsRead) {
   EXPECT_EQ(m.face_line, (std::vector<std::uint32_t>{2, 3}));
 }
 
+// The facet normal is ignored, so one beyond double's range does not refuse the file (the
+// word stream's first form did: "normal x is out of the range of a double").
+TEST(StlTokens, aFacetNormalBeyondDoubleIsIgnored) {
+  const std::string stl =
+      "solid x\nfacet normal 1e400 0 -nan\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+      "endloop\nendfacet\nendsolid x\n";
+  EXPECT_EQ(meshlit::read_mesh_bytes(stl, "stl", "n.stl").mesh.n_faces(), 1u);
+}
+
 TEST(StlTokens, wordsOutOfPlaceAreRefusedWithTheirLine) {
   struct Case {
     const char* name;

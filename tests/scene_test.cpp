@@ -368,7 +368,7 @@ TEST(SceneRead, aPointLightFarBeyondTheMeshLimitIsRead) {
 }
 
 // The format sets no limit on the transform's steps: 5000 turns of 0.072 degrees about z are
-// one full turn.
+// one full turn. (meshlit's own limit is 10000 objects in an array, below.)
 TEST(SceneRead, fiveThousandTransformStepsAreRead) {
   std::string text = "{\"transform\": [";
   for (int i = 0; i < 5000; ++i) text += std::string(i ? ", " : "") + "{\"rotate\": [0.072, 0, 0, 1]}";
@@ -377,6 +377,22 @@ TEST(SceneRead, fiveThousandTransformStepsAreRead) {
   const glm::dmat4 m = model_matrix(s.transform);
   EXPECT_NEAR(m[0][0], 1, 1e-9);
   EXPECT_NEAR(m[0][1], 0, 1e-9);
+}
+
+// An array of objects costs the JSON parser n^2 (a 16 MiB transform took 4 minutes): past
+// 10000 objects it is refused while parsing, at the element, in well under ctest's TIMEOUT.
+TEST(SceneRead, anArrayOfMoreThanTenThousandObjectsIsRefusedWhileParsing) {
+  for (const char* key : {"transform", "lights", "unknown"}) {
+    std::string text = std::string("{\"") + key + "\": [";
+    for (int i = 0; i < 20000; ++i) text += std::string(i ? ", " : "") + "{\"rotate\": [1, 1, 0, 0]}";
+    try {
+      parse(text + "]}");
+      FAIL() << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.place(), std::string(key) + "[10000]");
+      EXPECT_NE(e.cause().find("more than 10000 elements"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(SceneRead, aSceneLargerThan16MiBIsRefused) {
