@@ -60,10 +60,13 @@ std::size_t address_space_left() {
   return used >= r.rlim_cur ? 0 : std::size_t(r.rlim_cur - used);
 }
 
-// What the cgroup (v2) this process is in leaves below its memory.max; SIZE_MAX when there is
-// no such limit (containers and systemd units set one that MemAvailable does not show).
-std::size_t cgroup_left() {
-  std::FILE* f = std::fopen("/proc/self/cgroup", "r");
+}  // namespace
+
+// What the cgroup (v2) this process is in leaves below its memory.max, its page cache counted
+// as free; SIZE_MAX when there is no such limit (containers and systemd units set one that
+// MemAvailable does not show). A cgroup v1 limit, or a parent's, is not read.
+std::size_t cgroup_memory_left(const std::string& proc_cgroup, const std::string& sys_cgroup) {
+  std::FILE* f = std::fopen(proc_cgroup.c_str(), "r");
   if (!f) return SIZE_MAX;
   char line[4096];
   std::string path;
@@ -83,17 +86,26 @@ std::size_t cgroup_left() {
     return ok;
   };
   unsigned long long max = 0, current = 0;
-  const std::string dir = "/sys/fs/cgroup" + path;
+  const std::string dir = sys_cgroup + path;
   if (!number(dir + "/memory.max", max) || !number(dir + "/memory.current", current))
     return SIZE_MAX;
+  // memory.current counts the page cache, which the kernel gives back under the limit: after
+  // a build it can be most of the limit. What is in use is the rest (memory.stat's "file").
+  if (std::FILE* stat = std::fopen((dir + "/memory.stat").c_str(), "r")) {
+    char line[256];
+    unsigned long long file = 0;
+    while (std::fgets(line, sizeof line, stat))
+      if (std::sscanf(line, "file %llu", &file) == 1) break;
+    std::fclose(stat);
+    current -= std::min(file, current);
+  }
   return current >= max ? 0 : std::size_t(max - current);
 }
 
-}  // namespace
-
 std::size_t available_memory() {
   const std::size_t machine = meminfo_available();
-  const std::size_t limit = std::min(address_space_left(), cgroup_left());
+  const std::size_t limit =
+      std::min(address_space_left(), cgroup_memory_left("/proc/self/cgroup", "/sys/fs/cgroup"));
   if (limit == SIZE_MAX) return machine;
   // At least 1: 0 means "unknown" to the callers, who would then not refuse anything.
   return std::max<std::size_t>(1, machine == 0 ? limit : std::min(machine, limit));

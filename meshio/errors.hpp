@@ -49,6 +49,11 @@ class OutputError : public std::runtime_error {
 // (RLIMIT_AS, ulimit -v) or its cgroup's memory.max leaves less. 0 when none is known.
 std::size_t available_memory();
 
+// Its cgroup part, from files in the layout of /proc/self/cgroup and /sys/fs/cgroup (given, so
+// that a test can make them): memory.max less memory.current, the page cache (memory.stat's
+// "file") counted as free; SIZE_MAX where there is no cgroup v2 limit to read.
+std::size_t cgroup_memory_left(const std::string& proc_cgroup, const std::string& sys_cgroup);
+
 // Exit codes shared by every meshlit command (documented in README.md).
 enum ExitCode : int {
   kExitOk = 0,

@@ -288,3 +288,25 @@ TEST_P(AtomicFileTest, signalRemovesTheTemporary) {
 
 }  // namespace
 }  // namespace meshlit
+
+// The cgroup part of the memory checks, on files laid out as /proc/self/cgroup and
+// /sys/fs/cgroup: 1000000 bytes allowed, 900000 in use of which 800000 page cache (which the
+// kernel gives back under the limit) leaves 900000; without memory.stat, 100000; "max" or no
+// unified hierarchy, no limit. (Counting the cache as used, a container after a build would
+// have refused work that fits.)
+TEST(MemoryLimits, cgroupLeavesItsLimitLessWhatIsNotPageCache) {
+  const std::string root = ::testing::TempDir() + "cgroup-" + std::to_string(::getpid());
+  const std::string proc = root + "/proc-cgroup", sys = root + "/sys";
+  ASSERT_EQ(std::system(("mkdir -p '" + sys + "/box'").c_str()), 0);
+  auto put = [](const std::string& path, const std::string& text) { std::ofstream(path) << text; };
+  put(proc, "4:memory:/v1-is-ignored\n0::/box\n");
+  put(sys + "/box/memory.max", "1000000\n");
+  put(sys + "/box/memory.current", "900000\n");
+  EXPECT_EQ(meshlit::cgroup_memory_left(proc, sys), 100000u);
+  put(sys + "/box/memory.stat", "anon 100000\nfile 800000\nkernel 0\n");
+  EXPECT_EQ(meshlit::cgroup_memory_left(proc, sys), 900000u);
+  put(sys + "/box/memory.max", "max\n");
+  EXPECT_EQ(meshlit::cgroup_memory_left(proc, sys), SIZE_MAX);
+  put(proc, "4:memory:/v1-is-ignored\n");
+  EXPECT_EQ(meshlit::cgroup_memory_left(proc, sys), SIZE_MAX);
+}
