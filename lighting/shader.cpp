@@ -1,8 +1,10 @@
 #include "lighting/shader.hpp"
 
+#include <cstdio>
 #include <sstream>
 
 #include "lighting/glsl_snippets.hpp"  // generated from lighting/glsl/
+#include "lighting/model.hpp"
 
 namespace meshlit {
 
@@ -136,7 +138,12 @@ std::string declarations(const ShaderPlan& plan) {
   // Eye-space distance within which float cannot tell P from a point light or the eye.
   if (point || specular) o << "uniform float meshlitAtPoint;\n";
   o << glsl::safe_normalize;
-  if (specular || spot) o << glsl::unit_power;
+  if (specular || spot) {
+    char band[64];  // model.hpp's constant, written once: the GLSL takes it from here
+    std::snprintf(band, sizeof band, "const float meshlitUnitPowerBand = %.17g;\n",
+                  kUnitPowerFloat);
+    o << band << glsl::unit_power;
+  }
   if (specular)
     o << glsl::view_vector
       << (plan.highlight == Highlight::blinn ? glsl::specular_blinn : glsl::specular_phong);

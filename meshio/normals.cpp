@@ -696,9 +696,20 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   // slots whose sums cancelled (rare: a folded sheet). Without weight sums (uniform_triangles)
   // a weight is at most the corner count, and a sum too small to pass the test with that
   // bound is left summed in place and listed as in doubt, for its weight to be counted.
+  // A sum of weight w made unit, or the zero vector where it is zero or cancels
+  // (|sum| <= 64 eps w).
+  auto settled = [](const Vec& sum, T w) {
+    const T tiny = 64 * std::numeric_limits<T>::epsilon();
+    const T l2 = sum.sqrnorm();
+    // Sums are of unit vectors times weights of order 1, so |sum|^2 is almost always well
+    // inside T's range; unit() rescales the rest.
+    const bool in_range = l2 > std::numeric_limits<T>::min() * T(1e8) &&
+                          l2 < std::numeric_limits<T>::max() * T(1e-8);
+    const Vec u = in_range ? sum * (T(1) / std::sqrt(l2)) : unit(sum);
+    return u.sqrnorm() > 0 && !(std::sqrt(l2) <= tiny * w) ? u : Vec(0);
+  };
   auto finish = [&](std::size_t i_begin, std::size_t i_end, std::vector<std::uint32_t>& cancelled,
                     std::vector<std::uint32_t>& in_doubt) {
-    const T tiny = 64 * std::numeric_limits<T>::epsilon();
     const T w_bound = T(2) * T(t.corner_vertex.size());  // twice, against its rounding to T
     for (std::size_t i = i_begin; i < i_end; ++i) {
       Vec sum = out.vertex[i];
@@ -707,13 +718,8 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
         sum += sum2[i];
         if (!uniform_triangles) w += weight2[i];
       }
-      const T l2 = sum.sqrnorm();
-      // Sums are of unit vectors times weights of order 1, so |sum|^2 is almost always well
-      // inside T's range; unit() rescales the rest.
-      const bool in_range = l2 > std::numeric_limits<T>::min() * T(1e8) &&
-                            l2 < std::numeric_limits<T>::max() * T(1e-8);
-      const Vec u = in_range ? sum * (T(1) / std::sqrt(l2)) : unit(sum);
-      if (u.sqrnorm() > 0 && !(std::sqrt(l2) <= tiny * w)) {
+      const Vec u = settled(sum, w);
+      if (u.sqrnorm() > 0) {
         out.vertex[i] = u;
       } else if (uniform_triangles) {
         out.vertex[i] = sum;
@@ -757,19 +763,9 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
       if (face_normal(f).sqrnorm() == 0) continue;
       for (std::size_t c = b; c < b + 3; ++c) count[target[c]] += T(1);
     }
-    const T tiny = 64 * std::numeric_limits<T>::epsilon();
     for (const std::uint32_t i : in_doubt) {
-      const Vec sum = out.vertex[i];
-      const T l2 = sum.sqrnorm(), w = count[i];
-      const bool in_range = l2 > std::numeric_limits<T>::min() * T(1e8) &&
-                            l2 < std::numeric_limits<T>::max() * T(1e-8);
-      const Vec u = in_range ? sum * (T(1) / std::sqrt(l2)) : unit(sum);
-      if (u.sqrnorm() > 0 && !(std::sqrt(l2) <= tiny * w)) {
-        out.vertex[i] = u;
-      } else {
-        out.vertex[i] = Vec(0);
-        if (w > 0) cancelled.push_back(i);
-      }
+      out.vertex[i] = settled(out.vertex[i], count[i]);
+      if (out.vertex[i].sqrnorm() == 0 && count[i] > 0) cancelled.push_back(i);
     }
   }
   if (!cancelled.empty()) {
