@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <filesystem>
 #include <set>
 #include <sstream>
 #include <string>
@@ -310,4 +311,5 @@ TEST(MemoryLimits, cgroupLeavesItsLimitLessWhatIsNotPageCache) {
   EXPECT_EQ(meshlit::cgroup_memory_left(proc, sys), SIZE_MAX);
   put(proc, "4:memory:/v1-is-ignored\n");
   EXPECT_EQ(meshlit::cgroup_memory_left(proc, sys), SIZE_MAX);
+  std::filesystem::remove_all(root);
 }

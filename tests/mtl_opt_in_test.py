@@ -65,7 +65,11 @@ def check(label, png, want):
 def main():
     shot = sys.argv[1]
     app = sys.argv[2] if len(sys.argv) > 2 else None
-    d = tempfile.mkdtemp(prefix='mtl_opt_in_')
+    with tempfile.TemporaryDirectory(prefix='mtl_opt_in_') as d:
+        run(shot, app, d)
+
+
+def run(shot, app, d):
     open(os.path.join(d, 'red.mtl'), 'w').write('newmtl red\nKa 0 0 0\nKd 1 0 0\n')
     open(os.path.join(d, 'quad.obj'), 'w').write(
         'mtllib red.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nusemtl red\nf 1 2 3 4\n')
