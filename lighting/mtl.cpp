@@ -14,7 +14,12 @@ namespace meshlit {
 
 MaterialOverrides parse_mtl(const std::string& text, const std::string& name) {
   MaterialOverrides m;
-  std::istringstream in(text);
+  // Lines end in LF, CRLF or a lone CR (old Mac files), as in the mesh formats: a lone CR
+  // becomes a LF, and a CRLF's CR goes below.
+  std::string lines = text;
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i] == '\r' && (i + 1 == lines.size() || lines[i + 1] != '\n')) lines[i] = '\n';
+  std::istringstream in(lines);
   std::string line;
   std::size_t number = 0, materials = 0;
   double dissolve = 1;
@@ -66,11 +71,16 @@ MaterialOverrides parse_mtl(const std::string& text, const std::string& name) {
           numbers(n == 1 ? 1 : 3, 0, xyz ? HUGE_VAL : 1, xyz ? ">= 0" : "in [0, 1]");
       if (v.size() == 1) v = {v[0], v[0], v[0]};
       if (xyz) {
-        const double X = v[0], Y = v[1], Z = v[2];
+        // Past 1e300 the products overflow and inf - inf is NaN: the conversion is linear, so
+        // it runs on the values divided by the largest and the result is scaled back (finite
+        // times finite, at worst inf, which the clamp takes to 1).
+        const double big = std::max({v[0], v[1], v[2]});
+        const double s = big > 1e300 ? big : 1.0;
+        const double X = v[0] / s, Y = v[1] / s, Z = v[2] / s;
         v = {3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z,
              -0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z,
              0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z};
-        for (double& c : v) c = std::clamp(c, 0.0, 1.0);
+        for (double& c : v) c = std::clamp(c * s, 0.0, 1.0);
       }
       return Rgba(v[0], v[1], v[2], 1);
     };

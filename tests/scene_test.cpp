@@ -149,6 +149,9 @@ const BadScene kBadScenes[] = {
      "not valid JSON"},
     {"topLevelArray", "[1, 2]", "(top level)", "an object"},
     {"unknownTopKey", R"({"lite": []})", "lite", "unknown key"},
+    // A long key is cut in the path: a hostile 10 MB key made a 10 MB error line.
+    {"unknownLongKey", R"({"light_colour_of_the_first_light_in_the_scene_x": 1})",
+     "light_colour_of_the_first_light_in_the_s... (46 bytes)", "unknown key"},
     {"unknownLightKey", R"({"lights": [{}, {"colour": [1, 1, 1, 1]}]})", "lights[1].colour",
      "unknown key"},
     {"sizeWrongLength", R"({"size": [800]})", "size", "[width, height]"},
@@ -452,6 +455,41 @@ TEST(Mtl, greyXyzAndSpectralColours) {
   // X = Y = Z = 0.25: the matrix's rows sum to 1.2059, 0.9550 and 0.9088 (then clamped to 1).
   EXPECT_NEAR(m.emissive->r, 0.25 * (3.2404542 - 1.5371385 - 0.4985314), 1e-12);
   EXPECT_NEAR(m.emissive->g, 0.25 * (-0.9692660 + 1.8760108 + 0.0415560), 1e-12);
+}
+
+// XYZ past 1e300: the products overflowed and inf - inf made the red NaN, drawn as 0 (a hunt:
+// Kd xyz 1.2e308 x3 rendered cyan). Scaled, X = Y = Z = 1.2e308 is white, as 1e300 is; and
+// a large X alone is red and magenta's clamp: (1, 0, 1).
+TEST(Mtl, xyzPastDoublesProductsIsClampedNotNaN) {
+  const struct {
+    const char* xyz;
+    Rgba want;
+  } cases[] = {{"1.2e308 1.2e308 1.2e308", Rgba(1, 1, 1, 1)},
+               {"1e300 1e300 1e300", Rgba(1, 1, 1, 1)},
+               {"1.7e308 0 0", Rgba(1, 0, 1, 1)}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.xyz);
+    const MaterialOverrides m = parse_mtl(std::string("newmtl a\nKd xyz ") + c.xyz + "\n", "m.mtl");
+    EXPECT_EQ(*m.diffuse, c.want);
+  }
+}
+
+// Lines end in LF, CRLF or a lone CR, as in the mesh formats (a hunt: a CR-only file was one
+// line, its Kd silently ignored).
+TEST(Mtl, everyLineEndingIsALineEnd) {
+  for (const char* text : {"newmtl a\nKd 1 0 0\nNs 5\n", "newmtl a\r\nKd 1 0 0\r\nNs 5\r\n",
+                           "newmtl a\rKd 1 0 0\rNs 5\r", "newmtl a\rKd 1 0 0\rNs 5"}) {
+    const MaterialOverrides m = parse_mtl(text, "m.mtl");
+    ASSERT_TRUE(m.diffuse.has_value());
+    EXPECT_EQ(*m.diffuse, Rgba(1, 0, 0, 1));
+    EXPECT_EQ(*m.shininess, 5);
+  }
+  try {
+    parse_mtl("newmtl a\rKd 1 0 0\rNs x\r", "m.mtl");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "line 3");
+  }
 }
 
 // `mtllib` may name several files; the first that is there beside the OBJ is the library.
