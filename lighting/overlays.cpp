@@ -590,8 +590,12 @@ void Overlays::update(const SceneView& view, const OverlayFlags& f) {
   });
   // Markers and glyphs reach beyond the mesh: the depth range takes them in, unless the scene
   // gives its own.
-  if ((f.lights || f.vertex_normals || f.face_normals) && !view.scene().camera.clipping_range)
-    m.renderer->ResetCameraClippingRange();
+  if (f.lights || f.vertex_normals || f.face_normals) {
+    if (const auto& range = view.scene().camera.clipping_range)
+      apply_clipping_range(m.renderer, (*range)[0], (*range)[1]);
+    else
+      m.renderer->ResetCameraClippingRange();
+  }
 }
 
 }  // namespace meshlit

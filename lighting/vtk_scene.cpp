@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 #include <cmath>
+#include <cstdio>
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -582,10 +583,13 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     for (const Vec3d& p : m.unreferenced) take(p.data());
     m.reach = Impl::Reach{m.model, m.mesh_generation, reach};
   }
-  if (!(reach <= 1e18))
+  if (!(reach <= 1e18)) {
+    char amount[32] = "past double's range";  // %g: std::to_string's %f wrote 300 digits
+    if (std::isfinite(reach)) std::snprintf(amount, sizeof amount, "%.6g", reach);
     throw InputError(m.mesh_path, "",
-                     "the transformed mesh reaches " + std::to_string(reach) +
+                     std::string("the transformed mesh reaches ") + amount +
                          ", beyond the 1e18 that single-precision rendering can place");
+  }
   m.renderer->SetBackground(s.background.r, s.background.g, s.background.b);
 
   if (m.cpu) {
@@ -650,7 +654,8 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     cam->SetViewUp(&pose.view_up.x);
     cam->SetViewAngle(pose.view_angle_degrees);
     if (s.camera.clipping_range) {
-      cam->SetClippingRange((*s.camera.clipping_range)[0], (*s.camera.clipping_range)[1]);
+      apply_clipping_range(m.renderer, (*s.camera.clipping_range)[0],
+                           (*s.camera.clipping_range)[1]);
     } else {
       double wb[6] = {world.lo.x, world.hi.x, world.lo.y, world.hi.y, world.lo.z, world.hi.z};
       m.renderer->ResetCameraClippingRange(wb);
@@ -714,6 +719,33 @@ std::string SceneView::geometry_source() const {
 }
 std::vector<std::string> SceneView::active_uniforms() const {
   return impl_->uniforms;
+}
+
+void apply_clipping_range(vtkRenderer* renderer, double near, double far) {
+  vtkCamera* cam = renderer->GetActiveCamera();
+  double b[6];
+  renderer->ComputeVisiblePropBounds(b);
+  if (b[0] <= b[1]) {
+    glm::dvec3 pos, focal;
+    cam->GetPosition(&pos.x);
+    cam->GetFocalPoint(&focal.x);
+    const glm::dvec3 dir = glm::normalize(focal - pos);
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 c(b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)]);
+      const double depth = glm::dot(c - pos, dir);
+      lo = std::min(lo, depth);
+      hi = std::max(hi, depth);
+    }
+    // A span of 0 (a flat mesh square to the view) still gets a margin, relative to its depth.
+    const double pad = 0.01 * std::max(hi - lo, 1e-3 * std::max(std::abs(lo), std::abs(hi)));
+    const double tight_near = std::max(near, lo - pad), tight_far = std::min(far, hi + pad);
+    if (std::isfinite(pad) && tight_near < tight_far) {  // else all is clipped either way
+      near = tight_near;
+      far = tight_far;
+    }
+  }
+  cam->SetClippingRange(near, far);
 }
 
 FrameTiming time_frames(vtkRenderWindow* window, vtkRenderer* renderer, int frames) {

@@ -107,6 +107,14 @@ struct Probe {
 std::optional<Probe> probe(SceneView& view, const LoadedMesh& mesh, vtkRenderWindow* window,
                            int x, int y);
 
+// The scene's own clipping range [near, far] (0 < near < far) on the renderer's camera, each
+// plane that cuts nothing the renderer draws (its visible props' bounds, box corners taken
+// along the view direction, with 1 % of their depth span to spare) moved up to what it draws.
+// The same geometry is clipped, and the depth buffer resolves the drawn depths: a range of
+// [1e-6, 1e6] round a mesh 5 away had shown back faces through front ones, and [1e-8, 1e8],
+// where float's depth rounds to the far plane, nothing at all.
+void apply_clipping_range(vtkRenderer* renderer, double near, double far);
+
 // Frame times for benchmarks: one first frame (which builds any program), then `frames` more,
 // each after the camera is marked modified and each waited for (glFinish).
 struct FrameTiming {

@@ -104,7 +104,7 @@ set_tests_properties(shot_sampleScene shot_meshOnlyDefaultScene shot_everyShadin
   shot_noMesh shot_badSize shot_badMesh shot_badScene shot_failureKeepsOutput PROPERTIES LABELS "cli;osmesa")
 add_test(NAME shot_turntableWritesNumberedFrames COMMAND sh -c "rm -f ${out}/tt-*.png; env -u DISPLAY ${shot} --scene ${scenes}/object-light.json --size 64x48 --turntable 3 -o ${out}/tt.png && test -s ${out}/tt-0001.png && test -s ${out}/tt-0003.png && ! test -e ${out}/tt-0004.png")
 set_tests_properties(shot_turntableWritesNumberedFrames PROPERTIES LABELS "cli;osmesa")
-add_test(NAME shot_beyondSinglePrecision COMMAND ${expect} 3 "beyond the 1e18" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --scene ${td}/bad_far_transform.json -o ${out}/x.png)
+add_test(NAME shot_beyondSinglePrecision COMMAND ${expect} 3 "reaches 1e+19, beyond the 1e18" ${shot} ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj --scene ${td}/bad_far_transform.json -o ${out}/x.png)
 set_tests_properties(shot_beyondSinglePrecision PROPERTIES LABELS "cli;osmesa")
 add_test(NAME bench_renderQuick COMMAND env -u DISPLAY $<TARGET_FILE:meshlit-bench> render --faces 20000 --runs 1 --json --dir ${out})
 set_tests_properties(bench_renderQuick PROPERTIES LABELS "cli;osmesa" PASS_REGULAR_EXPRESSION "no-specialize frame")
@@ -332,6 +332,9 @@ output_test(out_shotKilledLeavesNothing "cli;osmesa" "for w in 0.1 0.2 0.3 0.4 0
 # be written, is exit 1 with one line and no image.
 output_test(out_shotDumpShadersWritten "cli;osmesa" "${shot} ${cube} --size 32x24 --dump-shaders new/sh -o x.png && test -s new/sh/vertex.glsl && test -s new/sh/fragment.glsl && cd new/sh && ${only} 'fragment.glsl vertex.glsl '")
 output_test(out_shotDumpShadersFlatHasGeometry "cli;osmesa" "${shot} ${cube} --size 32x24 --shading flat --dump-shaders sh -o x.png && grep -q gl_PrimitiveIDIn sh/geometry.glsl && cd sh && ${only} 'fragment.glsl geometry.glsl vertex.glsl '")
+# The shader folder and the image at one path: refused before any work (it had made the
+# folder, then refused the image as a directory and left the folder).
+output_test(out_shotDumpShadersAtTheImagePath "cli;osmesa" "mkdir img && ${expect} 2 'img/x.png is the output image' ${shot} ${cube} --size 32x24 --dump-shaders img/x.png -o img/x.png && ${only} 'img ' && test -z \"$(ls -A img)\"")
 output_test(out_shotDumpShadersFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/sh: cannot create the folder: Not a directory' ${shot} ${cube} --size 32x24 --dump-shaders f/sh -o x.png && ${only} 'f '")
 # A legal 16384x16384 image needs some 12 GiB: under a 2 GB address-space limit (ulimit -v) it
 # is refused with the one line of the memory check, not a VTK allocation error and bad_alloc.

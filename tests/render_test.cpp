@@ -1210,6 +1210,45 @@ TEST(PhongScale, interpolatedNormalAtATinyScale) {
   }
 }
 
+// A wide given range clips what it clips and no more, and the depth buffer still sorts the
+// faces: a cube 7 from the eye under [1e-6, 1e6] had shown its back faces through the front
+// ones, and under [1e-8, 1e8] (float's depth rounding to the far plane) was not drawn at all.
+// Each must give the image of VTK's own fitted range (no clipping_range), within 1 level;
+// and a plane 5 away is still cut exactly by a near plane at 5.01, and drawn by one at 4.99.
+TEST(ClippingImage, aWideRangeDrawsWhatTheFittedOneDraws) {
+  const LoadedMesh cube = read_mesh_file(std::string(MESHLIT_SAMPLE_DATA) + "/meshes/cube.obj");
+  auto at = [](const char* range) {
+    return scene_json(std::string(R"({"size": [64, 48], "lights": [{"position": [1, 2, 3, 0]}],
+        "camera": {"position": [3, 4, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0])") +
+                      (*range ? std::string(", \"clipping_range\": ") + range : "") + "}}");
+  };
+  const Render fitted = render(cube, at(""));
+  EXPECT_GT(covered(fitted.image), 500u);
+  for (const char* range : {"[1e-6, 1e6]", "[1e-8, 1e8]", "[1, 100]"}) {
+    SCOPED_TRACE(range);
+    const Render r = render(cube, at(range));
+    int off = 0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const glm::ivec3 d = glm::abs(r.image.at(x, y) - fitted.image.at(x, y));
+        off += std::max({d.r, d.g, d.b}) > 1;
+      }
+    if (off) write_png(::testing::TempDir() + "wideRange-render.png", r.image);
+    EXPECT_EQ(off, 0) << "pixels off by more than 1 level from the fitted range's image";
+  }
+  const std::string lit = R"("global_ambient": [1, 1, 1, 1], "lights": [],
+      "material": {"ambient": [1, 1, 1, 1]})";
+  auto plane_at = [&](const char* range) {
+    return scene_json(std::string(R"({"size": [64, 48], )") + lit + R"(,
+        "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+                   "clipping_range": )" + range + "}}");
+  };
+  EXPECT_GT(covered(render(plane(4), plane_at("[1e-8, 1e8]")).image), 200u);  // depth span 0
+  EXPECT_GT(covered(render(plane(4), plane_at("[4.99, 1e8]")).image), 200u);
+  EXPECT_EQ(covered(render(plane(4), plane_at("[5.01, 1e8]")).image), 0u);
+  EXPECT_EQ(covered(render(plane(4), plane_at("[1e-8, 4.99]")).image), 0u);
+}
+
 // A given clipping range is the one drawn with: the plane z = 0 seen from z = 5 is clipped by
 // [6, 10] (all background) and kept by [4, 10]. And the fitted range is fitted after zoom and
 // azimuth: a framed plane zoomed 3x or turned 60 degrees is still drawn whole.
