@@ -123,6 +123,13 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   // An output that cannot be written (a device, a FIFO, a folder, a missing folder) is
   // refused before any work; AtomicFile checks again when it writes.
   check_output(o.frames_turn > 0 || o.frames_orbit > 0 ? frame_path(item.out, 1) : item.out);
+  // The shader folder is made before the image is written: one and the same path would leave
+  // a folder where the image was to go, and the image refused.
+  if (!o.dump_dir.empty()) {
+    std::error_code e1, e2;
+    if (fs::weakly_canonical(o.dump_dir, e1) == fs::weakly_canonical(item.out, e2) && !e1 && !e2)
+      return usage("--dump-shaders " + printable(o.dump_dir) + " is the output image's path");
+  }
   std::string mesh_path = item.mesh_path;
   if (mesh_path.empty()) {
     if (scene.mesh.empty())

@@ -67,9 +67,13 @@ void MeshBuilder::add_vertex(double x, double y, double z, const Place& place) {
 }
 
 void MeshBuilder::bad_index(long long index, const Place& place) const {
+  bad_index(index, place, out_.file_vertex_count);
+}
+
+void MeshBuilder::bad_index(long long index, const Place& place, std::size_t vertex_count) const {
   throw InputError(path_, place.str(),
                    "face refers to vertex " + std::to_string(index) + " but the file has " +
-                       std::to_string(out_.file_vertex_count) + " vertices");
+                       std::to_string(vertex_count) + " vertices");
 }
 
 void MeshBuilder::note(const std::string& message) {

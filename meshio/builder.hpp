@@ -36,8 +36,10 @@ class MeshBuilder {
   void add_face(const std::uint32_t* indices, std::size_t n, const Place& place,
                 const Vec3d* normals = nullptr);
 
-  // A face index the parser found out of range (negative, or past the vertex count).
+  // A face index the parser found out of range (negative, or past the vertex count): the
+  // count read so far, or, where faces come before the vertices (PLY), the declared one.
   [[noreturn]] void bad_index(long long index, const Place& place) const;
+  [[noreturn]] void bad_index(long long index, const Place& place, std::size_t vertex_count) const;
 
   // Checks that faces were kept, joins them into the mesh (add_face only records them: every
   // face is added here, at once where the list is clean, bulk_build.hpp, else one by one with

@@ -259,7 +259,7 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     if (has_normals) {
       fn.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
-        if (corners[i] >= vertex_normals.size()) b.bad_index(corners[i], place);
+        if (corners[i] >= vertex_normals.size()) b.bad_index(corners[i], place, nv_file);
         fn[i] = vertex_normals[corners[i]];
       }
     }
@@ -318,7 +318,7 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     if (!(v >= 0 && v < double(nv_file))) {  // NaN fails too, before any cast
       if (!(std::abs(v) < 9e18))
         throw InputError(b.path(), place.str(), "face vertex index is not a usable number");
-      b.bad_index(static_cast<long long>(v), place);
+      b.bad_index(static_cast<long long>(v), place, nv_file);
     }
     return static_cast<std::uint32_t>(v);
   };
@@ -403,7 +403,7 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
           // A negative int32 becomes a huge uint32: out of range either way.
           if (u >= nv_file)
             b.bad_index(e.props[0].type == PlyType::i32 ? std::int32_t(u) : (long long)u,
-                        Place{0, k});
+                        Place{0, k}, nv_file);
           idx[i] = u;
         }
         handle_face(Place{0, k});

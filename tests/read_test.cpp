@@ -912,6 +912,12 @@ const BadCase kBad[] = {
     {"PlyUnknownPropertyType", "bad_property_type.ply", "line 4", "'half'"},
     {"PlyFaceIndexOutOfRange", "bad_face_index.ply", "line 14", "vertex 5"},
     {"PlyBinaryFaceIndexOutOfRange", "bad_face_index_binary.ply", "face 1", "vertex 7"},
+    // Faces before the vertices are checked against the declared count, and say it (a hunt:
+    // "but the file has 0 vertices", with 3 declared).
+    {"PlyFacesFirstIndexOutOfRange", "bad_face_index_faces_first.ply", "line 10",
+     "vertex 7 but the file has 3 vertices"},
+    {"PlyBinaryFacesFirstIndexOutOfRange", "bad_face_index_faces_first_binary.ply", "face 0",
+     "vertex 5 but the file has 3 vertices"},
     // The list entry used to be cast to long long before any range check: undefined for NaN.
     {"PlyFaceIndexNan", "bad_face_index_nan.ply", "line 13", "not a usable number"},
     {"ObjPlusMinusSign", "bad_plus_minus.obj", "line 2", "'+-1'"},
