@@ -78,8 +78,15 @@ class Node {
       if (!known) {
         std::string keys;
         for (const char* k : allowed) keys += std::string(keys.empty() ? "" : ", ") + k;
-        throw InputError(file_, child_path(it.key()),
-                         "unknown key (expected one of: " + keys + ")");
+        // A key is named in the path up to 40 bytes: a hostile file's 10 MB key would
+        // otherwise make the one-line error 10 MB long.
+        std::string key = it.key();
+        if (key.size() > 40) {
+          std::size_t cut = 40;
+          while (cut > 0 && (static_cast<unsigned char>(key[cut]) & 0xC0) == 0x80) --cut;
+          key = key.substr(0, cut) + "... (" + std::to_string(it.key().size()) + " bytes)";
+        }
+        throw InputError(file_, child_path(key), "unknown key (expected one of: " + keys + ")");
       }
     }
   }
