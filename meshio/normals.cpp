@@ -564,8 +564,11 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   const bool uniform_triangles = !creases && o.weighting == VertexWeighting::uniform &&
                                  t.face_start[nf] == 3 * nf;
 
+  // Slots a corner of non-zero face normal reached with weight 0 (angle and Max weights: a
+  // zero-length edge, a corner angle that rounds to 0, a straight corner under Max): where
+  // all of a slot's corners are such, its sum is 0 and it falls back as a cancelled one.
   auto run_faces = [&](std::size_t f_begin, std::size_t f_end, std::vector<Vec>& sums,
-                       std::vector<T>& weights) {
+                       std::vector<T>& weights, std::vector<std::uint32_t>& unweighted) {
     // Zeroed in the thread that fills them: their pages fault in there.
     sums.assign(slots, Vec(0));
     if (!uniform_triangles) weights.assign(slots, T(0));
@@ -642,7 +645,11 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
             const Vec3d& p2 = t.points[t.corner_vertex[b + 2]];
             const Vec3d d01 = (p1 - p0) * inv_s, d12 = (p2 - p1) * inv_s, d20 = (p0 - p2) * inv_s;
             const double twice_area = OpenMesh::cross(d01, d12).norm();
-            if (!(twice_area > 0) || n.sqrnorm() == 0) break;
+            if (n.sqrnorm() == 0) break;
+            if (!(twice_area > 0)) {
+              for (std::uint32_t c = b; c < e; ++c) unweighted.push_back(target[c]);
+              break;
+            }
             const double l01 = d01.sqrnorm(), l12 = d12.sqrnorm(), l20 = d20.sqrnorm();
             // cos parts at corners 0, 1, 2: e1 . e2 = (p_next - p) . (p_prev - p)
             const double dot0 = -OpenMesh::dot(d01, d20), dot1 = -OpenMesh::dot(d12, d01),
@@ -664,6 +671,8 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
             add(b, n * a0, a0);
             add(b + 1, n * a1, a1);
             add(b + 2, n * a2, a2);
+            if (!(a0 > 0 && a1 > 0 && a2 > 0))
+              for (std::uint32_t c = b; c < e; ++c) unweighted.push_back(target[c]);
             break;
           }
           const double inv_s = 1 / s;
@@ -679,12 +688,15 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
               double angle = std::atan2(x.norm(), OpenMesh::dot(e1, e2));
               if (e - b > 3 && OpenMesh::dot(x, n) < 0) angle = 2 * M_PI - angle;  // reflex
               if (n.sqrnorm() > 0) add(c, n * angle, angle);
+              if (n.sqrnorm() > 0 && !(angle > 0)) unweighted.push_back(target[c]);
             } else {
               const double d = e1.sqrnorm() * e2.sqrnorm();
+              double w = 0;
               if (d > 0) {
-                const double w = max_scale / d;
+                w = max_scale / d;
                 add(c, x * w, x.norm() * w);
               }
+              if (n.sqrnorm() > 0 && !(x.norm() * w > 0)) unweighted.push_back(target[c]);
             }
           }
           break;
@@ -734,23 +746,26 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   auto face_normal = [&](std::size_t f) {
     return keep_faces ? out.face[f] : cast<T>(face_geom(t, f, o.face, false, scratch2).n);
   };
-  std::vector<std::uint32_t> cancelled, in_doubt;
+  std::vector<std::uint32_t> cancelled, in_doubt, unweighted, unweighted2;
   if (threads == 2) {
     // Allocated here, filled (and so faulted in) there: memory a thread allocates goes back
     // to that thread's malloc arena, where the main thread's next arrays cannot reuse it.
     sum2.reserve(slots);
     if (!uniform_triangles) weight2.reserve(slots);
-    in_parallel([&] { run_faces(0, nf / 2, out.vertex, weight); },
-                [&] { run_faces(nf / 2, nf, sum2, weight2); });
+    in_parallel([&] { run_faces(0, nf / 2, out.vertex, weight, unweighted); },
+                [&] { run_faces(nf / 2, nf, sum2, weight2, unweighted2); });
     std::vector<std::uint32_t> cancelled2, in_doubt2;
     in_parallel([&] { finish(0, slots / 2, cancelled, in_doubt); },
                 [&] { finish(slots / 2, slots, cancelled2, in_doubt2); });
     cancelled.insert(cancelled.end(), cancelled2.begin(), cancelled2.end());
     in_doubt.insert(in_doubt.end(), in_doubt2.begin(), in_doubt2.end());
   } else {
-    run_faces(0, nf, out.vertex, weight);
+    run_faces(0, nf, out.vertex, weight, unweighted);
     finish(0, slots, cancelled, in_doubt);
   }
+  unweighted.insert(unweighted.end(), unweighted2.begin(), unweighted2.end());
+  for (const std::uint32_t i : unweighted)
+    if (out.vertex[i].sqrnorm() == 0) cancelled.push_back(i);  // no corner of weight > 0
   if (!in_doubt.empty()) {
     // Their weights, counted: the faces of non-zero normal at each (as the sums would have
     // had them), then the test again with the true weight.

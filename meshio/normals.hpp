@@ -21,8 +21,11 @@
 //   max      Nelson Max (1999): the corner adds (e1 x e2) / (|e1|^2 |e2|^2) itself, with
 //            e1 = p_next - p, e2 = p_prev - p (a zero-length edge adds nothing).
 // and are normalized. A vertex whose weighted sum is zero or cancels (|sum| <= 64 eps sum|w|,
-// e.g. a folded sheet) takes the unit normal of its heaviest incident face; a vertex with no
-// face of non-zero weight (isolated, or only degenerate faces) gets the zero vector.
+// e.g. a folded sheet) takes the unit normal of its heaviest incident face (by area under area
+// weights, else the first); so does one whose every corner has weight 0 on a face that has a
+// normal (angle or Max weights: a zero-length edge, an angle that rounds to 0, a straight
+// corner under Max), which would otherwise have been lit as if it had no normal. A vertex
+// with no face of non-zero normal (isolated, or only degenerate faces) gets the zero vector.
 // No NaN or infinity is ever produced: every output is a unit vector or exactly zero.
 //
 // Without creases a copy of a file vertex gets exactly that vertex's normal (the same bits).

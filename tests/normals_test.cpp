@@ -354,6 +354,41 @@ TEST(VertexNormals, zeroLengthEdgeGivesNoNaN) {
   }
 }
 
+// A flat square whose second and third vertices share a position (a hunt's file: under angle
+// and Max weights those two corners weigh 0, and Gouraud shaded that corner black), and a
+// flat pentagon with a vertex in the middle of an edge (a straight corner: 0 under Max). Each
+// vertex has only this face, with normal +z: every vertex normal is +z, by every weighting,
+// with or without creases, one thread or two.
+TEST(VertexNormals, cornersOfWeightZeroTakeTheirFaceNormal) {
+  const std::vector<std::pair<const char*, Mesh>> meshes = {
+      {"repeatedPosition", mesh_of({{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}},
+                                   {{0, 1, 2, 3, 4}})},
+      {"straightCorner", mesh_of({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}},
+                                 {{0, 1, 2, 3, 4}})},
+      {"repeatedPositionTriangle",
+       mesh_of({{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 1, 3}, {1, 2, 3}})}};
+  for (const auto& [name, m] : meshes)
+    for (VertexWeighting w : kAllWeights)
+      for (double crease : {180.0, 30.0}) {
+        SCOPED_TRACE(std::string(name) + " " + to_string(w) + " crease " + std::to_string(crease));
+        const FaceTable t = face_table(m, crease < 180);
+        NormalOptions o;
+        o.weighting = w;
+        o.crease_angle_degrees = crease;
+        Normals<double> n;
+        compute_normals(t, o, n);
+        int zero = 0;  // the triangle case's vertex 2 is on a degenerate face only: no normal
+        for (std::size_t i = 0; i < n.vertex.size(); ++i) {
+          if (std::string(name) == "repeatedPositionTriangle" && n.vertex[i] == Vec3d(0)) {
+            ++zero;
+            continue;
+          }
+          EXPECT_LE(angle(n.vertex[i], Vec3d(0, 0, 1)), 1e-15) << "vertex slot " << i;
+        }
+        EXPECT_LE(zero, 1);
+      }
+}
+
 TEST(VertexNormals, foldedSheetFallsBackToHeaviestFace) {
   // Two triangles folded flat onto each other along edge 0-1: normals +z and -z cancel at
   // vertices 0 and 1. The larger face wins there.
