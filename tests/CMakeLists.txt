@@ -1,5 +1,11 @@
 # Unit tests (label "unit": no GL), and the commands run on real files (label "cli").
 include(GoogleTest)
+# In the sanitizer build the tests' own files are compiled at -O0 (every sanitizer still on):
+# meshlit's libraries and tools keep the build's -O1. Optimizing the test files was the
+# larger part of that build's time (tests/read_test.cpp: 61 s at -O1, 29 s at -O0).
+if(MESHLIT_SANITIZE AND NOT MESHLIT_FUZZ)
+  add_compile_options(-O0)
+endif()
 
 add_executable(meshio_tests normals_test.cpp read_test.cpp atomic_file_test.cpp file_lines_test.cpp
   bulk_build_test.cpp)
