@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <new>
 
 #include "meshio/builder.hpp"
 #include "meshio/omerr_capture.hpp"
@@ -193,7 +194,8 @@ LoadedMesh read_vtk_file(const std::string& path, const std::string& ext) {
 }
 }  // namespace
 
-LoadedMesh read_mesh_file(const std::string& path) {
+namespace {
+LoadedMesh read_mesh_file_unguarded(const std::string& path) {
   const std::string ext = lowercase_extension(path);
   if (ext == "om") return read_om_file(path);
   const bool ours = ext == "obj" || ext == "off" || ext == "ply" || ext == "stl";
@@ -204,6 +206,17 @@ LoadedMesh read_mesh_file(const std::string& path) {
             " (expected one of " + mesh_extensions() + ")");
   if (ours) return read_mesh_bytes(read_file_bytes(path), ext, path);
   return read_vtk_file(path, ext);
+}
+}  // namespace
+
+// The checks size nothing by what a file says, but memory can still run out (VTK's own
+// allocations, a limit lowered while reading): the file is named, not a bare "std::bad_alloc".
+LoadedMesh read_mesh_file(const std::string& path) {
+  try {
+    return read_mesh_file_unguarded(path);  // a prvalue: built in the caller's place
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "not enough memory to read it");
+  }
 }
 
 LoadedMesh read_mesh_bytes(const std::string& bytes, const std::string& format,

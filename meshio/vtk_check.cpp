@@ -340,6 +340,93 @@ class Legacy {
     }
   }
 
+  // The METADATA block that starts at `p` (its METADATA line), as vtkDataWriter writes it:
+  //   COMPONENT_NAMES, then one line a component (`comps`);
+  //   INFORMATION n, then n keys, each a line "NAME name LOCATION location" and a line
+  //   "DATA ..." (a string vector key's strings on the lines after it, up to the next NAME);
+  //   an empty line (or the end of the file) ends it.
+  // Returns where the block ends. What VTK reads of a block depends on its key registry (an
+  // unknown key is one line, a known one two or more), so the block is cut out of what VTK
+  // reads and checked here instead; a count is never used to size anything (INFORMATION
+  // 1000000000 is refused when the block runs out of keys).
+  std::size_t metadata_block(std::size_t p, long long comps) {
+    std::size_t line_at = p;
+    auto next_line = [&](std::string& line) {
+      if (p >= s_.size()) return false;
+      line_at = p;
+      std::size_t nl = s_.find('\n', p);
+      if (nl == std::string::npos) nl = s_.size();
+      line = s_.substr(p, nl - p);
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      p = std::min(nl + 1, s_.size());
+      return true;
+    };
+    auto peek = [&](std::string& line) {
+      const std::size_t keep_p = p, keep_at = line_at;
+      const bool got = next_line(line);
+      p = keep_p;
+      line_at = keep_at;
+      return got;
+    };
+    std::string line;
+    next_line(line);  // METADATA
+    if (lower(line).find_first_not_of(' ', 8) != std::string::npos)
+      fail(line_at, "a METADATA line with more on it: '" + line + "'");
+    bool names_done = false, info_done = false;
+    while (next_line(line) && !line.empty()) {
+      const std::string l = lower(line);
+      const std::size_t at = line_at;
+      if (starts(l, "component_names")) {
+        if (names_done) fail(at, "a second COMPONENT_NAMES in one METADATA block");
+        names_done = true;
+        for (long long c = 0; c < comps; ++c)
+          if (!next_line(line) || line.empty())
+            fail(line_at, "METADATA COMPONENT_NAMES: the block ends after " + std::to_string(c) +
+                              " of the array's " + std::to_string(comps) + " component names");
+      } else if (starts(l, "information")) {
+        if (info_done) fail(at, "a second INFORMATION in one METADATA block");
+        info_done = true;
+        const std::string n_text = line.substr(11);
+        const std::size_t b = n_text.find_first_not_of(' ');
+        long long n = -1;
+        if (b != std::string::npos) {
+          const auto r = std::from_chars(n_text.data() + b, n_text.data() + n_text.size(), n);
+          if (r.ec != std::errc() || n_text.find_first_not_of(' ', std::size_t(r.ptr - n_text.data())) != std::string::npos)
+            n = -1;
+        }
+        if (n < 0) fail(at, "expected INFORMATION and a key count, found '" + line + "'");
+        const std::string info = "INFORMATION " + std::to_string(n) + " (line " +
+                                 std::to_string(line_of(at)) + ")";
+        for (long long k = 0; k < n; ++k) {
+          do {  // VTK skips empty lines before a key
+            if (!next_line(line))
+              fail(line_at, info + ": the file ends after " + std::to_string(k) + " of its keys");
+          } while (line.empty());
+          // "NAME name LOCATION location": four words.
+          std::size_t w = 0, i = 0;
+          std::string words[5];
+          while (i < line.size() && w < 5) {
+            while (i < line.size() && line[i] == ' ') ++i;
+            const std::size_t s0 = i;
+            while (i < line.size() && line[i] != ' ') ++i;
+            if (i > s0) words[w++] = line.substr(s0, i - s0);
+          }
+          if (w != 4 || words[0] != "NAME" || words[2] != "LOCATION")
+            fail(line_at, info + ": key " + std::to_string(k) +
+                              " should be 'NAME name LOCATION location', found '" + line + "'");
+          if (!next_line(line) || line.compare(0, 4, "DATA") != 0)
+            fail(line_at, info + ": key " + words[1] + " has no DATA line after its NAME line");
+          // A string vector key's strings: the lines up to the next key or the block's end.
+          while (peek(line) && !line.empty() && line.compare(0, 5, "NAME ") != 0) next_line(line);
+        }
+      } else {
+        fail(at, "METADATA: expected COMPONENT_NAMES, INFORMATION or an empty line, found '" +
+                     line + "'");
+      }
+    }
+    return p;
+  }
+
   // ReadArray's end: blank lines are popped (a run of 256 spaces or carriage returns with no
   // newline makes VTK 9.1 loop forever), then a line starting with "metadata" opens a METADATA
   // block, which is cut out of what VTK reads (see vtk_check.hpp).
@@ -357,28 +444,7 @@ class Legacy {
     }
     if (s_.size() - p < 8 || lower(s_.substr(p, 8)) != "metadata") return;
     const std::size_t begin = p;
-    auto next_line = [&](std::string& line) {
-      if (p >= s_.size()) return false;
-      std::size_t nl = s_.find('\n', p);
-      if (nl == std::string::npos) nl = s_.size();
-      line = s_.substr(p, nl - p);
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      p = std::min(nl + 1, s_.size());
-      return true;
-    };
-    std::string line;
-    next_line(line);  // METADATA
-    while (next_line(line)) {
-      const std::string l = lower(line);
-      if (l.empty()) break;
-      if (starts(l, "component_names")) {
-        for (long long c = 0; c < comps && next_line(line); ++c) {
-        }
-      } else if (starts(l, "information")) {
-        while (p < s_.size() && (s_[p] == '\n' || (s_[p] == '\r' && p + 1 < s_.size() && s_[p + 1] == '\n')))
-          p += s_[p] == '\n' ? 1 : 2;
-      }
-    }
+    p = metadata_block(p, comps);
     cuts_.emplace_back(begin, p);
     pos_ = p;
     // VTK looks for one METADATA block after an array, not two.
@@ -623,10 +689,17 @@ class Legacy {
 
 struct XmlArray {
   std::map<std::string, std::string> attr;
-  std::string section;  // the parent element: Points, PointData, CellData, Polys, ...
+  std::string section;  // the parent element: Points, PointData, CellData, Polys, FieldData, ...
+  std::size_t piece = std::string::npos;  // the Piece it is in (pieces_), npos outside any
   std::size_t at = 0;
   std::string text;     // inline character data (child elements left out)
 };
+
+// Elements nested deeper than this are refused: VTK 9.1's XML reader handles the element tree
+// recursively (150000 nested elements overflowed its stack, 100000 took 282 MB), and a .vtp as
+// VTK writes it nests 7 deep (VTKFile, PolyData, Piece, PointData, DataArray, InformationKey,
+// Value).
+constexpr std::size_t kMaxXmlDepth = 64;
 
 class Vtp {
  public:
@@ -658,7 +731,8 @@ class Vtp {
                         last = p + 1 < pieces_.size() ? pieces_[p + 1].first_array : arrays_.size();
       auto find = [&](const std::string& section, const char* name) -> const XmlArray* {
         for (std::size_t i = first; i < last; ++i)
-          if (arrays_[i].section == section && (!name || attr(arrays_[i], "Name") == name))
+          if (arrays_[i].piece == p && arrays_[i].section == section &&
+              (!name || attr(arrays_[i], "Name") == name))
             return &arrays_[i];
         return nullptr;
       };
@@ -690,11 +764,24 @@ class Vtp {
       }
       for (std::size_t i = first; i < last; ++i) {
         const XmlArray& a = arrays_[i];
+        if (a.piece != p) continue;
         if (a.section == "PointData") values += need(a, pc.points, "PointData " + attr(a, "Name"));
         if (a.section == "CellData")
           values += need(a, pc.cells[0] + pc.cells[1] + pc.cells[2] + pc.cells[3],
                          "CellData " + attr(a, "Name"));
       }
+    }
+    // Every other array (FieldData's, or one in a section VTK does not size by the piece):
+    // VTK sizes a FieldData array by its NumberOfTuples, which must be backed like the rest.
+    for (const XmlArray& a : arrays_) {
+      if (a.piece != std::string::npos && sized_by_piece(a.section)) continue;
+      const auto it = a.attr.find("NumberOfTuples");
+      if (it == a.attr.end()) continue;  // VTK reads none of its values
+      const std::string what = attr(a, "Name").empty() ? a.section : a.section + " " + attr(a, "Name");
+      const std::uint64_t tuples = number(it->second, a.at, what + " NumberOfTuples");
+      if (tuples > std::uint64_t(std::numeric_limits<int>::max()))
+        fail(a.at, what + ": NumberOfTuples " + it->second + " is beyond what VTK reads (an int)");
+      values += need(a, tuples, what);
     }
     check_memory(path_, values, points, faces, elements_);
   }
@@ -705,6 +792,10 @@ class Vtp {
     std::size_t at = 0;
     std::size_t first_array = 0;  // its arrays are arrays_[first_array] to the next piece's
   };
+  static bool sized_by_piece(const std::string& section) {
+    return section == "Points" || section == "Verts" || section == "Lines" || section == "Strips" ||
+           section == "Polys" || section == "PointData" || section == "CellData";
+  }
   const std::string& s_;
   const std::string& path_;
   std::map<std::string, std::string> root_;
@@ -737,14 +828,16 @@ class Vtp {
 
   // Elements, attributes and the character data of DataArrays; the appended block is found,
   // not parsed. Enough of XML for VTK's files; what this does not understand VTK refuses.
+  // One pass, no recursion: the open elements are a stack of names, at most kMaxXmlDepth deep.
   void scan() {
     std::vector<std::string> open;
+    std::size_t text_depth = 0;   // open.size() while in the last array's element, else 0
+    std::size_t piece_depth = 0;  // open.size() while in the last Piece, else 0
     std::size_t p = 0;
     while (p < s_.size()) {
       const std::size_t lt = s_.find('<', p);
       if (lt == std::string::npos) break;
-      if (!open.empty() && open.back() == "DataArray" && !arrays_.empty())
-        arrays_.back().text.append(s_, p, lt - p);
+      if (text_depth != 0 && open.size() == text_depth) arrays_.back().text.append(s_, p, lt - p);
       if (s_.compare(lt, 4, "<!--") == 0) {
         const std::size_t e = s_.find("-->", lt + 4);
         if (e == std::string::npos) fail(lt, "a comment that never ends");
@@ -760,6 +853,8 @@ class Vtp {
       const std::size_t gt = s_.find('>', lt);
       if (gt == std::string::npos) fail(lt, "a tag that never ends");
       if (s_[lt + 1] == '/') {
+        if (open.size() == text_depth) text_depth = 0;
+        if (open.size() == piece_depth) piece_depth = 0;
         if (!open.empty()) open.pop_back();
         p = gt + 1;
         continue;
@@ -787,7 +882,12 @@ class Vtp {
       }
       const bool empty = s_[gt - 1] == '/';
       ++elements_;
+      if (open.size() >= kMaxXmlDepth)
+        fail(lt, "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
+                     " deep (at byte " + std::to_string(lt) + ", in " + printable_name(open.back()) +
+                     ")");
       const std::string parent = open.empty() ? std::string() : open.back();
+      bool is_array = false;
       if (name == "VTKFile" && !root_seen_) {
         root_ = attrs;
         root_seen_ = true;
@@ -805,12 +905,16 @@ class Vtp {
           (k == 0 ? pc.points : pc.cells[k - 1]) = v;
         }
         pieces_.push_back(pc);
-      } else if (name == "DataArray" && !pieces_.empty()) {
+        if (!empty) piece_depth = open.size() + 1;
+      } else if (name == "DataArray" || name == "Array" || parent == "FieldData") {
+        // Every array, wherever it is (VTK's FieldData takes any element as one).
         XmlArray a;
         a.attr = attrs;
         a.section = parent;
+        a.piece = piece_depth != 0 ? pieces_.size() - 1 : std::string::npos;
         a.at = lt;
         arrays_.push_back(a);
+        is_array = true;
       } else if (name == "AppendedData") {
         const auto it = attrs.find("encoding");
         appended_base64_ = it != attrs.end() && it->second == "base64";
@@ -821,9 +925,15 @@ class Vtp {
         appended_end_ = close == std::string::npos || close < appended_ ? s_.size() : close;
         return;
       }
-      if (!empty) open.push_back(name);
+      if (!empty) {
+        open.push_back(name);
+        if (is_array) text_depth = open.size();
+      }
       p = gt + 1;
     }
+  }
+  static std::string printable_name(const std::string& name) {
+    return name.size() <= 32 ? "<" + name + ">" : "<" + name.substr(0, 32) + "...>";
   }
 
   static int b64(char c) {
@@ -1095,14 +1205,16 @@ class Vtp {
   // The array must hold `tuples` tuples; returns the number of values VTK will hold.
   u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what) const {
     const std::string type = attr(a, "type");
-    const unsigned ws = word_size(type);
-    if (ws == 0) return 0;  // strings, bits: VTK's to read
+    // Strings take at least their terminating byte each (in ASCII, a word: the character codes
+    // are written as numbers), bits an eighth; an unknown type is held to a byte a value.
+    const unsigned ws = std::max(word_size(type), 1u);
+    const bool bits = type == "Bit";
     const std::string nc_text = attr(a, "NumberOfComponents");
     const std::uint64_t nc = nc_text.empty() ? 1 : number(nc_text, a.at, what + " NumberOfComponents");
     if (nc < 1 || nc > 4096) fail(a.at, what + ": " + nc_text + " components");
     const u128 values = u128(tuples) * nc;
     const Block b = block(a, 0);
-    const u128 have = b.ascii ? b.length : b.length / ws;
+    const u128 have = bits ? 8 * b.length : b.ascii ? b.length : b.length / ws;
     if (have < values)
       fail(a.at, what + ": " + std::to_string(std::uint64_t(values)) + " values are needed but the array holds " +
                      std::to_string(std::uint64_t(have)));

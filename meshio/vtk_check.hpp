@@ -10,13 +10,17 @@
 // make exactly its cells, and every point index must be < the point count. VTK 9.1 crashed on
 // truncated or inconsistent cell lists, allocated whatever a count said, and accepted truncated
 // ASCII data silently. METADATA blocks (component names, information keys: nothing meshlit
-// uses) are cut out of what VTK reads, since what VTK consumes there depends on its key registry.
+// uses) are checked in the layout vtkDataWriter writes (COMPONENT_NAMES and a line a
+// component, INFORMATION n and n NAME/LOCATION + DATA keys, an empty line) and cut out of what
+// VTK reads, since what VTK consumes there depends on its key registry.
 //
-// XML .vtp, check_vtp: every DataArray of every Piece is located (inline ASCII, inline base64,
-// appended raw or base64; zlib-compressed or not), and its declared size must be backed by the
-// bytes present and cover what the Piece's counts need; cell offsets are decoded and must rise
-// from 0 to at most the connectivity's length. VTK 9.1 read past short base64 blocks (inventing
-// faces) and allocated whatever NumberOfPoints said.
+// XML .vtp, check_vtp: elements nested more than 64 deep are refused (VTK's XML reader recurses
+// over the tree: 150000 levels overflowed its stack). Every DataArray is located (inline ASCII,
+// inline base64, appended raw or base64; zlib-compressed or not), those of a Piece and FieldData's
+// alike, and its declared size (the Piece's counts, or a FieldData array's NumberOfTuples) must
+// be backed by the bytes present; cell offsets are decoded and must rise from 0 to at most the
+// connectivity's length. VTK 9.1 read past short base64 blocks (inventing faces) and allocated
+// whatever NumberOfPoints or NumberOfTuples said.
 //
 // Both also refuse a file whose counts would need more than 80% of the available memory.
 

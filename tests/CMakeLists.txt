@@ -10,6 +10,11 @@ target_compile_definitions(meshio_tests PRIVATE
 gtest_discover_tests(meshio_tests TEST_FILTER "-LargeInput.*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Large inputs that a linear reader loads in well under a second (a quadratic one took minutes).
 gtest_discover_tests(meshio_tests TEST_FILTER "LargeInput.*" PROPERTIES LABELS unit TIMEOUT 20 DISCOVERY_TIMEOUT 60)
+# Memory running out inside a reader (its own program: it replaces operator new).
+add_executable(out_of_memory_tests out_of_memory_test.cpp)
+target_link_libraries(out_of_memory_tests PRIVATE meshlit::meshio GTest::gtest_main meshlit_warnings)
+target_compile_definitions(out_of_memory_tests PRIVATE MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(out_of_memory_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Inspection measures and --orient (docs/inspection.md).
 target_sources(meshio_tests PRIVATE inspect_test.cpp)
 
@@ -353,15 +358,17 @@ set_tests_properties(shot_orient PROPERTIES LABELS "cli;osmesa")
 # Hostile VTK files (issue 10), checked before VTK 9.1 reads them (meshio/vtk_check.cpp): it
 # segfaulted on these, ran out of memory, or took truncated data with exit 0.
 foreach(f bad_vtk_lowercase_ascii_truncated bad_vtk_points_overflow bad_vtk_negative_size bad_vtk_short_normals
-    bad_vtk_binary_truncated_polygons bad_vtk_binary_cell_too_big bad_vtk_binary_huge_count)
+    bad_vtk_binary_truncated_polygons bad_vtk_binary_cell_too_big bad_vtk_binary_huge_count
+    bad_vtk_metadata_information_count)
   add_test(NAME info_${f}Refused COMMAND ${expect} 3 "${f}.vtk:line " $<TARGET_FILE:meshlit-info> ${td}/${f}.vtk)
   set_tests_properties(info_${f}Refused PROPERTIES LABELS cli TIMEOUT 20)
 endforeach()
-foreach(f bad_vtp_short_base64 bad_vtp_huge_point_count bad_vtp_offset_beyond_connectivity)
+foreach(f bad_vtp_short_base64 bad_vtp_huge_point_count bad_vtp_offset_beyond_connectivity
+    bad_vtp_nested_too_deep bad_vtp_fielddata_huge bad_vtp_fielddata_huge_components)
   add_test(NAME info_${f}Refused COMMAND ${expect} 3 "${f}.vtp:line " $<TARGET_FILE:meshlit-info> ${td}/${f}.vtp)
   set_tests_properties(info_${f}Refused PROPERTIES LABELS cli TIMEOUT 20)
 endforeach()
-add_test(NAME info_vtkChecked_okLayouts COMMAND sh -c "for f in ok_cube_binary.vtk ok_quad_v5_metadata.vtk ok_cube_binary.vtp ok_cube_appended.vtp; do $<TARGET_FILE:meshlit-info> ${td}/$f >/dev/null || exit 1; done")
+add_test(NAME info_vtkChecked_okLayouts COMMAND sh -c "for f in ok_cube_binary.vtk ok_quad_v5_metadata.vtk ok_vtk9_metadata.vtk ok_vtk9_metadata_v51.vtk ok_cube_binary.vtp ok_cube_appended.vtp; do $<TARGET_FILE:meshlit-info> ${td}/$f >/dev/null || exit 1; done")
 set_tests_properties(info_vtkChecked_okLayouts PROPERTIES LABELS cli)
 # The image memory estimate is not below meshlit-shot's measured peak (docs/reliability.md).
 # Not in the sanitizer build: ASan's redzones and quarantine are its memory, not meshlit's.

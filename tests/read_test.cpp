@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -859,6 +860,22 @@ TEST(ReadVtk, checkedLayoutsLoadWhole) {
   EXPECT_EQ(q.mesh.n_faces(), 1u);
 }
 
+// Legacy files as VTK 9.1's vtkPolyDataWriter writes them (both written by it, file versions 4.2
+// and 5.1): METADATA blocks after a FIELD array (COMPONENT_NAMES and INFORMATION with a string
+// key), after POINTS (INFORMATION with a double vector key) and after NORMALS (COMPONENT_NAMES,
+// the last block ending the file). Each block is cut out before VTK reads; what follows it must
+// be read whole (a block that swallowed the polygons left "no faces").
+TEST(ReadVtk, metadataBlocksAsVtk9WritesThemAreRead) {
+  for (const char* f : {"ok_vtk9_metadata.vtk", "ok_vtk9_metadata_v51.vtk"}) {
+    const LoadedMesh m = meshlit::read_mesh_file(data(f));
+    EXPECT_EQ(m.mesh.n_vertices(), 4u) << f;
+    EXPECT_EQ(m.mesh.n_faces(), 1u) << f;
+    EXPECT_EQ(point(m, 2), Vec3d(1, 1, 0)) << f;
+    EXPECT_EQ(m.file_normals_unusable, "") << f;
+    EXPECT_EQ(m.file_corner_normals, std::vector<Vec3d>(4, Vec3d(0, 0, 1))) << f;
+  }
+}
+
 TEST(ReadVtk, LegacyTriangleStripBecomesConsistentTriangles) {
   const LoadedMesh m = meshlit::read_mesh_file(data("ok_strip.vtk"));
   EXPECT_EQ(m.format, "vtk");
@@ -992,6 +1009,27 @@ const BadCase kBad[] = {
      "1000000000 values are needed but the array holds 24"},
     {"VtpPointsOfTwoComponents", "bad_vtp_points_two_components.vtp", "line 7",
      "must have NumberOfComponents=\"3\""},
+    // Nested 70 deep: VTK 9.1's XML reader recurses over the element tree (150000 levels
+    // overflowed its stack); refused before VTK parses it (HostileVtp.deeplyNestedXmlIsRefused).
+    {"VtpNestedTooDeep", "bad_vtp_nested_too_deep.vtp", "line 8",
+     "XML elements nested more than 64 deep (at byte 609, in <X>)"},
+    // FieldData arrays were not checked: VTK sized them by NumberOfTuples (std::bad_alloc with
+    // neither file nor place, or "no points: the mesh is empty" for a file with 5 points).
+    {"VtpFieldDataBillionTuples", "bad_vtp_fielddata_huge.vtp", "line 3",
+     "FieldData F: 1000000000 values are needed but the array holds 1"},
+    {"VtpFieldDataShort", "bad_vtp_fielddata_short.vtp", "line 3",
+     "FieldData F: 100000000 values are needed but the array holds 1"},
+    {"VtpFieldDataHugeComponents", "bad_vtp_fielddata_huge_components.vtp", "line 3",
+     "FieldData F: 100000 components"},
+    // METADATA blocks: a count that runs past the block took the rest of the file with it (the
+    // polygons lost: "no faces: the mesh is empty"); a key without its DATA line was taken.
+    {"VtkMetadataInformationCountPastItsKeys", "bad_vtk_metadata_information_count.vtk", "line 10",
+     "INFORMATION 1000000000 (line 8): key 0 should be 'NAME name LOCATION location', found "
+     "'POLYGONS 1 5'"},
+    {"VtkMetadataKeyWithoutData", "bad_vtk_metadata_key_without_data.vtk", "line 10",
+     "INFORMATION 1 (line 8): key L2_NORM_RANGE has no DATA line after its NAME line"},
+    {"VtkMetadataComponentNamesShort", "bad_vtk_metadata_component_names_short.vtk", "line 10",
+     "METADATA COMPONENT_NAMES: the block ends after 1 of the array's 3 component names"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};
@@ -1688,6 +1726,129 @@ TEST(HostileOm, version1FaceCountBeyondTheBytesIsRefusedAtTheHeader) {
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->what(), path + ":header: declares 1000000000 faces, which need at least "
                               "3000000000 bytes, but the file has 46 after its header");
+}
+
+// A valid .vtp of one triangle, `extra` nested <X> elements after its Piece (the deepest at
+// depth 2 + extra), all on line 8.
+std::string nested_vtp(std::size_t extra) {
+  std::string x;
+  x.reserve(7 * extra);
+  for (std::size_t i = 0; i < extra; ++i) x += "<X>";
+  for (std::size_t i = 0; i < extra; ++i) x += "</X>";
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+         "<PolyData>\n<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n"
+         "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>\n"
+         "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>"
+         "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>\n</Piece>\n" +
+         x + "\n</PolyData>\n</VTKFile>\n";
+}
+
+// VTK 9.1's XML reader recurses over the element tree: 150000 nested elements in a valid .vtp
+// overflowed its stack (SIGSEGV), 100000 took 282 MB. The pre-check (one pass, a stack of
+// names, no recursion) refuses an element deeper than 64 before VTK parses the file; 64 levels
+// still load. A million levels are refused at the 65th, in linear time and little memory.
+TEST(HostileVtp, deeplyNestedXmlIsRefused) {
+#if defined(__SANITIZE_ADDRESS__)
+  const bool measure_peak = false;
+#else
+  const bool measure_peak = true;
+#endif
+  struct Case {
+    const char* name;
+    std::size_t extra;  // nested <X> after the Piece: the deepest element is at 2 + extra
+    bool refused;
+  };
+  const Case cases[] = {
+      {"sixtyFourLevelsLoad", 62, false},
+      {"sixtyFiveLevelsAreRefused", 63, true},
+      {"stackOverflowingDepthIsRefused", 150'000, true},
+      {"aMillionLevelsAreRefused", 1'000'000, true},
+  };
+  ScratchDir dir;
+  const std::size_t at = nested_vtp(0).find("\n</PolyData>") + 3 * 62;  // the 63rd <X>
+  for (const Case& c : cases) {
+    const std::string path = dir.file(std::string(c.name) + ".vtp");
+    write_text(path, nested_vtp(c.extra));
+    if (!c.refused) {
+      const LoadedMesh m = meshlit::read_mesh_file(path);
+      EXPECT_EQ(m.mesh.n_faces(), 1u) << c.name;
+      continue;
+    }
+    const std::size_t before = peak_rss_bytes();
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::optional<InputError> e = read_error(path);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_TRUE(e.has_value()) << c.name;
+    EXPECT_EQ(e->place(), "line 8") << c.name;
+    EXPECT_EQ(e->cause(), "XML elements nested more than 64 deep (at byte " + std::to_string(at) +
+                              ", in <X>)") << c.name;
+    EXPECT_LT(s, 2.0) << c.name;
+    if (measure_peak) {
+      const std::size_t rose = peak_rss_bytes() - before;
+      EXPECT_LT(rose, std::size_t(64) << 20) << c.name << ": the peak rose by " << rose << " bytes";
+    }
+  }
+}
+
+// A .vtp of one triangle with one FieldData array "F" of Float32 declaring `tuples` tuples,
+// its data `inline_data` (format `format`) or appended (`appended`, raw).
+std::string fielddata_vtp(const std::string& tuples, const std::string& format,
+                          const std::string& inline_data, const std::string& appended,
+                          const std::string& root_extra = "") {
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt32\"" + root_extra + ">\n<PolyData>\n"
+         "<FieldData><DataArray type=\"Float32\" Name=\"F\" NumberOfTuples=\"" + tuples + "\" format=\"" + format +
+         "\"" + (format == "appended" ? " offset=\"0\"/>" : ">" + inline_data + "</DataArray>") +
+         "</FieldData>\n<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n"
+         "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>\n"
+         "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>"
+         "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>\n</Piece>\n</PolyData>\n" +
+         (format == "appended" ? "<AppendedData encoding=\"raw\">_" + appended + "\n</AppendedData>\n" : std::string()) +
+         "</VTKFile>\n";
+}
+
+// The pre-check looked only at the arrays a Piece sizes (Points, Polys, PointData...): a
+// FieldData array, which VTK sizes by its NumberOfTuples, ended in std::bad_alloc for 10^9
+// tuples (exit 1, no file or place) or in "no points: the mesh is empty" for 10^8. Every array
+// is held to its bytes now, in each encoding: one value's data is there, a thousand are asked.
+TEST(HostileVtp, fieldDataArrayLongerThanItsBytesIsRefused) {
+  const std::string one_float = std::string("\0\0\x80\x3f", 4);
+  std::string zheader;  // 1 block of 4 bytes (last 4), compressed to 12: the bytes are not read
+  for (std::uint32_t w : {1u, 4u, 4u, 12u}) zheader += u32(w);
+  struct Case {
+    const char* name;
+    std::string text;
+    std::string cause;
+  };
+  const std::string short_cause = "FieldData F: 1000 values are needed but the array holds 1";
+  const Case cases[] = {
+      {"ascii", fielddata_vtp("1000", "ascii", "1", ""), short_cause},
+      {"inlineBase64", fielddata_vtp("1000", "binary", base64(u32(4) + one_float), ""), short_cause},
+      {"appendedRaw", fielddata_vtp("1000", "appended", "", u32(4) + one_float), short_cause},
+      {"inlineCompressed",
+       fielddata_vtp("1000", "binary", base64(zheader) + base64(std::string(12, '\x01')), "",
+                     " compressor=\"vtkZLibDataCompressor\""),
+       short_cause},
+      {"billionTuples", fielddata_vtp("1000000000", "ascii", "1", ""),
+       "FieldData F: 1000000000 values are needed but the array holds 1"},
+      {"tuplesBeyondInt", fielddata_vtp("3000000000", "ascii", "1", ""),
+       "FieldData F: NumberOfTuples 3000000000 is beyond what VTK reads (an int)"},
+      {"tuplesNotANumber", fielddata_vtp("1e9", "ascii", "1", ""),
+       "FieldData F NumberOfTuples '1e9' is not a whole number"},
+  };
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    const std::string path = dir.file(std::string(c.name) + ".vtp");
+    write_text(path, c.text);
+    const std::optional<InputError> e = read_error(path);
+    ASSERT_TRUE(e.has_value()) << c.name;
+    EXPECT_EQ(e->place(), "line 4") << c.name;
+    EXPECT_EQ(e->cause(), c.cause) << c.name;
+  }
+  // The same array with its one value declared loads.
+  const std::string path = dir.file("one.vtp");
+  write_text(path, fielddata_vtp("1", "appended", "", u32(4) + one_float));
+  EXPECT_EQ(meshlit::read_mesh_file(path).mesh.n_faces(), 1u);
 }
 
 // A .vtp of one triangle whose offsets array is zlib-compressed (UInt64 headers): one block
