@@ -6,6 +6,7 @@ add_library(meshlit_meshio
   bulk_build.cpp
   diagnostics.cpp
   errors.cpp
+  face_adder.cpp
   generators.cpp
   info.cpp
   normal_error.cpp

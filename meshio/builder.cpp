@@ -8,6 +8,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include "meshio/bulk_build.hpp"
+#include "meshio/face_adder.hpp"
 
 namespace meshlit {
 
@@ -188,7 +189,9 @@ void MeshBuilder::connect() {
   if (build_connectivity(m, out_.face_start, corners)) return;
 
   // Not clean: one face at a time, in the file's order, copying the vertices a face cannot
-  // share, and the record rewritten to name the copies.
+  // share, and the record rewritten to name the copies. FaceAdder is add_face without its
+  // walks about each corner (face_adder.hpp): k faces at one vertex took O(k) each.
+  FaceAdder adder(m);
   const bool lines = out_.face_line.size() == out_.report.faces_in_file;
   LoadReport& r = out_.report;
   std::vector<std::pair<std::size_t, std::string>> split_notes;
@@ -198,7 +201,7 @@ void MeshBuilder::connect() {
     idx_.assign(corners.begin() + s, corners.begin() + e);
     handles_.resize(idx_.size());
     for (std::size_t i = 0; i < idx_.size(); ++i) handles_[i] = Mesh::VertexHandle(int(idx_[i]));
-    if (m.add_face(handles_.data(), handles_.size()).is_valid()) continue;
+    if (adder.add_face(handles_.data(), handles_.size()).is_valid()) continue;
     // OpenMesh cannot hold this face on the shared vertices. Copy only the vertices that stop
     // it: one whose fan is already closed, and the start of an edge already used on this side
     // (a third face on an edge, or a flipped neighbour). If that is not enough, copy them all.
@@ -231,10 +234,10 @@ void MeshBuilder::connect() {
       if (!m.is_isolated(v) && !m.is_boundary(v)) copy(i, true);
     }
     for (std::size_t i = 0; i < idx_.size(); ++i) {
-      const auto h = m.find_halfedge(handles_[i], handles_[(i + 1) % idx_.size()]);
+      const auto h = adder.find_halfedge(handles_[i], handles_[(i + 1) % idx_.size()]);
       if (h.is_valid() && !m.is_boundary(h)) copy(i, true);
     }
-    if (!m.add_face(handles_.data(), handles_.size()).is_valid()) {
+    if (!adder.add_face(handles_.data(), handles_.size()).is_valid()) {
       // Copies made just now are still isolated and can take the face; every other corner
       // gets a fresh copy too, so that all of them are isolated and add_face must succeed.
       for (std::size_t i = 0; i < idx_.size(); ++i) {
@@ -242,7 +245,7 @@ void MeshBuilder::connect() {
         handles_[i] = Mesh::VertexHandle(int(idx_[i]));
         copy(i, false);
       }
-      m.add_face(handles_.data(), handles_.size());
+      adder.add_face(handles_.data(), handles_.size());
     }
     for (std::size_t i = 0; i < idx_.size(); ++i)
       corners[s + i] = static_cast<std::uint32_t>(handles_[i].idx());

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "meshio/mesh.hpp"
 #include "meshio/omerr_capture.hpp"
 #include "meshio/errors.hpp"
+#include "meshio/face_adder.hpp"
 #include "meshio/read.hpp"
 
 namespace meshlit {
@@ -212,6 +214,93 @@ TEST(BulkBuild, everyTestFileIsWhatAddFaceMakesOfIt) {
       ++compared;
     }
   EXPECT_GT(compared, 30u);
+}
+
+// detail::FaceAdder (meshio/face_adder.hpp) against OpenMesh's add_face, face by face, on lists
+// that OpenMesh takes and refuses in every way: random faces over a few vertices (bowties, fins,
+// flipped neighbours, closed fans, patches relinked between two edges already there), and the
+// faces of closed meshes in shuffled orders, some flipped or repeated. Each face must be taken or
+// refused as add_face does, and the mesh left must be add_face's, array for array.
+TEST(FaceAdder, takesAndRefusesEveryFaceAsAddFaceDoes) {
+  std::mt19937 rng(20261222);
+  const FaceList closed[] = {tetrahedron(), faces_of(make_cube()),
+                             faces_of(make_surface({Surface::sphere, 1}).mesh),
+                             faces_of(make_quad_torus(4))};
+  std::size_t taken = 0, refused = 0;
+  detail::OmerrCapture quiet;
+  for (int round = 0; round < 3000; ++round) {
+    FaceList l;
+    if (round % 2) {
+      l.vertices = 4 + rng() % 10;
+      const std::size_t faces = 1 + rng() % 40;
+      std::vector<std::uint32_t> all(l.vertices);
+      for (std::uint32_t v = 0; v < all.size(); ++v) all[v] = v;
+      for (std::size_t f = 0; f < faces; ++f) {
+        std::shuffle(all.begin(), all.end(), rng);
+        const std::size_t n = rng() % 4 ? 3 : std::min<std::size_t>(l.vertices, 4 + rng() % 2);
+        l.faces.emplace_back(all.begin(), all.begin() + std::ptrdiff_t(n));
+      }
+    } else {
+      l = shuffled(closed[rng() % std::size(closed)], unsigned(rng()));
+      for (auto& f : l.faces)
+        if (rng() % 8 == 0) std::reverse(f.begin(), f.end());
+      for (std::size_t k = l.faces.size() / 8; k-- > 0;) l.faces.push_back(l.faces[rng() % l.faces.size()]);
+      std::shuffle(l.faces.begin(), l.faces.end(), rng);
+    }
+    SCOPED_TRACE("round " + std::to_string(round));
+    Mesh want = with_vertices(l.vertices), got = with_vertices(l.vertices);
+    // Edges found by turning about a vertex, in the table alone, and both (vertices crossing
+    // a limit of 2 as the faces come).
+    const std::uint32_t limits[] = {detail::FaceAdder::kWalkLimit, 0, 2};
+    detail::FaceAdder adder(got, limits[(round / 2) % 3]);
+    for (std::size_t f = 0; f < l.faces.size(); ++f) {
+      std::vector<Mesh::VertexHandle> h;
+      for (std::uint32_t v : l.faces[f]) h.emplace_back(int(v));
+      const bool w = want.add_face(h).is_valid();
+      ASSERT_EQ(adder.add_face(h.data(), h.size()).is_valid(), w) << "face " << f;
+      ++(w ? taken : refused);
+    }
+    expect_same(want, got);
+    for (std::uint32_t a = 0; a < l.vertices; ++a)
+      for (std::uint32_t b = 0; b < l.vertices; ++b)
+        if (a != b) {
+          ASSERT_EQ(adder.find_halfedge(Mesh::VertexHandle(int(a)), Mesh::VertexHandle(int(b))),
+                    want.find_halfedge(Mesh::VertexHandle(int(a)), Mesh::VertexHandle(int(b))));
+        }
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(taken, 10000u);
+  EXPECT_GT(refused, 10000u);
+}
+
+// A FaceAdder made on a mesh that already has faces finds their edges (vertices already past its
+// limit tabled at once), and goes on from there as add_face does.
+TEST(FaceAdder, carriesOnFromTheFacesAMeshHas) {
+  const FaceList l = shuffled(faces_of(make_surface({Surface::torus, 8}).mesh), 5);
+  auto handles = [&](std::size_t f) {
+    std::vector<Mesh::VertexHandle> h;
+    for (std::uint32_t v : l.faces[f]) h.emplace_back(int(v));
+    return h;
+  };
+  Mesh got = with_vertices(l.vertices);
+  const std::size_t half = l.faces.size() / 2;
+  for (std::size_t f = 0; f < half; ++f) ASSERT_TRUE(got.add_face(handles(f)).is_valid());
+  for (const std::uint32_t limit : {detail::FaceAdder::kWalkLimit, 0u, 3u}) {
+    SCOPED_TRACE("limit " + std::to_string(limit));
+    Mesh m = got;
+    detail::FaceAdder adder(m, limit);
+    for (std::size_t f = half; f < l.faces.size(); ++f) {
+      const auto h = handles(f);
+      ASSERT_TRUE(adder.add_face(h.data(), h.size()).is_valid());
+    }
+    expect_same(one_by_one(l), m);
+    const Mesh want = one_by_one(l);
+    for (const auto a : want.vertices())
+      for (const auto b : want.vertices())
+        if (a != b) {
+          ASSERT_EQ(adder.find_halfedge(a, b), want.find_halfedge(a, b));
+        }
+  }
 }
 
 // The teapot's handle meets its body at one vertex: the loader's list is not clean, and its

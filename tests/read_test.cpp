@@ -1469,6 +1469,105 @@ TEST(LargeInput, aFinOf300kTrianglesOnOneEdgeLoads) {
   EXPECT_EQ(m.report.faces_split_off, std::size_t(n - 1)) << "all run 0 -> 1: only the first fits";
 }
 
+// Triangles that meet only at one vertex (a bowtie), and a fan given twice: OpenMesh's add_face
+// searched the outgoing halfedges of each corner for the face's edges, so every triangle at a
+// vertex that k faces share cost O(k). A bowtie of 40000 triangles took 7.8 s to load, 80000
+// over 20 s; a fan of 40000 given twice with the same winding 17.9 s (its second turn shares
+// one copy of the apex). The faces that the build at once refuses now go in through FaceAdder
+// (meshio/face_adder.hpp), which does not walk a vertex's fan to find an edge. Not timed:
+// LargeInput.* runs under ctest's TIMEOUT of 20 s, which the old builder hit on both tests here
+// (by its scaling they would take minutes); they load in well under a second now.
+TEST(LargeInput, aBowtieOf200kTrianglesAtOneVertexLoads) {
+  const int n = 200'000;
+  std::vector<std::array<double, 3>> points{{0, 0, 0}};
+  std::vector<std::vector<int>> faces;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    points.push_back({std::cos(a), std::sin(a), 0});
+    points.push_back({std::cos(a), std::sin(a), 1});
+    faces.push_back({0, 2 * i + 1, 2 * i + 2});
+  }
+  const LoadedMesh m = meshlit::mesh_from_polygons(points, faces, "bowtie");
+  EXPECT_EQ(m.mesh.n_faces(), std::size_t(n));
+  EXPECT_FALSE(m.report.changed()) << "OpenMesh takes every triangle on the shared vertex";
+  EXPECT_EQ(m.mesh.n_vertices(), std::size_t(2 * n + 1));
+  EXPECT_EQ(m.mesh.valence(Mesh::VertexHandle(0)), std::size_t(2 * n));
+}
+
+// A fan of 100000 triangles given twice, the second time with the same winding and then
+// reversed: every face of the second turn is kept with copies (the same winding: one copy of
+// the apex that they all share, and a copy of each rim vertex they would run along; reversed:
+// two copies in all), as FaceRules.copiesForRepeatedFansAndABowtieAreTheSame pins down.
+TEST(LargeInput, aFanOf100kTrianglesGivenTwiceLoads) {
+  const int n = 100'000;
+  for (const bool reversed : {false, true}) {
+    SCOPED_TRACE(reversed ? "reversed" : "the same winding");
+    std::vector<std::array<double, 3>> points{{0, 0, 0}};
+    std::vector<std::vector<int>> faces;
+    for (int i = 0; i <= n; ++i) {
+      const double a = 3.0 * i / n;
+      points.push_back({std::cos(a), std::sin(a), 0});
+      if (i) faces.push_back({0, i, i + 1});
+    }
+    for (int i = 0; i < n; ++i)
+      faces.push_back(reversed ? std::vector<int>{0, faces[i][2], faces[i][1]} : faces[i]);
+    const LoadedMesh m = meshlit::mesh_from_polygons(points, faces, "fans");
+    EXPECT_EQ(m.mesh.n_faces(), std::size_t(2 * n));
+    EXPECT_EQ(m.report.faces_split_off, std::size_t(n));
+    EXPECT_EQ(m.report.vertices_duplicated, reversed ? 2u : std::size_t(n + 1));
+  }
+}
+
+// The copies made for faces OpenMesh refuses, on small cases, exactly as the loader made them
+// when it called OpenMesh's add_face for each face (before FaceAdder): which vertices are copied,
+// in which order, which corners name them, what the report says, and that every copy has its
+// file vertex's normal (scene-format.md: copies of a vertex share its normal).
+TEST(FaceRules, copiesForRepeatedFansAndABowtieAreTheSame) {
+  struct Case {
+    const char* name;
+    std::vector<std::vector<int>> faces;
+    std::vector<std::uint32_t> file_vertex, corner_vertex;
+    std::size_t split, duplicated;
+    std::vector<std::string> copied;  // each split face's "own copy of vertex ..."
+  };
+  const std::vector<std::vector<int>> fan{{0, 1, 2}, {0, 2, 3}, {0, 3, 4}};
+  auto twice = [&](bool reversed) {
+    auto f = fan;
+    for (const auto& t : fan) f.push_back(reversed ? std::vector<int>{t[0], t[2], t[1]} : t);
+    return f;
+  };
+  const Case cases[] = {
+      {"fan twice, the same winding", twice(false), {0, 1, 2, 3, 4, 0, 1, 2, 3},
+       {0, 1, 2, 0, 2, 3, 0, 3, 4, 5, 6, 2, 5, 7, 3, 5, 8, 4}, 3, 4, {"0, 1", "0, 2", "0, 3"}},
+      {"fan twice, reversed", twice(true), {0, 1, 2, 3, 4, 0, 3},
+       {0, 1, 2, 0, 2, 3, 0, 3, 4, 5, 2, 1, 5, 3, 2, 0, 4, 6}, 3, 2, {"0", "0", "3"}},
+      {"bowtie", {{0, 1, 2}, {0, 3, 4}, {0, 5, 6}}, {0, 1, 2, 3, 4, 5, 6},
+       {0, 1, 2, 0, 3, 4, 0, 5, 6}, 0, 0, {}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    int vertices = 0;  // those the faces name: 0 .. the highest
+    for (const auto& f : c.faces) vertices = std::max(vertices, *std::max_element(f.begin(), f.end()) + 1);
+    std::vector<std::array<double, 3>> points;
+    for (int v = 0; v < vertices; ++v) points.push_back({std::cos(v), std::sin(v), 0.1 * v});
+    const LoadedMesh m = meshlit::mesh_from_polygons(points, c.faces, "fans");
+    EXPECT_EQ(m.file_vertex, c.file_vertex);
+    EXPECT_EQ(m.corner_vertex, c.corner_vertex);
+    EXPECT_EQ(m.report.faces_split_off, c.split);
+    EXPECT_EQ(m.report.vertices_duplicated, c.duplicated);
+    ASSERT_EQ(m.report.messages.size(), c.copied.size());
+    for (std::size_t i = 0; i < c.copied.size(); ++i)
+      EXPECT_EQ(m.report.messages[i],
+                "face " + std::to_string(3 + i) +
+                    " would make a complex (non-manifold or flipped) edge or vertex: kept with its "
+                    "own copy of vertex " + c.copied[i]);
+    meshlit::Normals<double> n;
+    meshlit::compute_normals(meshlit::face_table(m), meshlit::NormalOptions{}, n);
+    for (std::size_t v = m.file_vertex_count; v < m.mesh.n_vertices(); ++v)
+      EXPECT_EQ(n.vertex[v], n.vertex[m.file_vertex[v]]) << "copy " << v;
+  }
+}
+
 // ASCII and binary STL add each new corner's vertex as they meet it, between faces. A copy
 // made for a face OpenMesh refused then took a file vertex's place: a fin (three faces on one
 // edge) followed by one more triangle read as 9 vertices, one of them "isolated", where the
