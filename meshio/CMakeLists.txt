@@ -20,12 +20,13 @@ add_library(meshlit_meshio
   read_ply.cpp
   read_stl.cpp
   read_vtk.cpp
-  vtk_check.cpp
+  vtk_check_legacy.cpp
+  vtk_check_vtp.cpp
   teapot.cpp
   write.cpp
 )
 add_library(meshlit::meshio ALIAS meshlit_meshio)
-# zlib: vtk_check.cpp decompresses a .vtp's cell offsets to bound what VTK will allocate.
+# zlib: vtk_check_vtp.cpp decompresses a .vtp's cell offsets to bound what VTK will allocate.
 find_package(ZLIB REQUIRED)
 target_include_directories(meshlit_meshio PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshlit_meshio

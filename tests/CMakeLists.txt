@@ -364,7 +364,7 @@ add_test(NAME normals_orientWritesConsistentMesh COMMAND sh -c "$<TARGET_FILE:me
 add_test(NAME shot_orient COMMAND ${expect} 0 "" env -u DISPLAY ${shot} --orient ${td}/fix_cube_inconsistent_winding.obj --size 64x48 -o ${out}/oriented.png)
 set_tests_properties(info_orientInconsistentCube normals_orientWritesConsistentMesh PROPERTIES LABELS cli)
 set_tests_properties(shot_orient PROPERTIES LABELS "cli;osmesa")
-# Hostile VTK files (issue 10), checked before VTK 9.1 reads them (meshio/vtk_check.cpp): it
+# Hostile VTK files (issue 10), checked before VTK 9.1 reads them (meshio/vtk_check_legacy.cpp, vtk_check_vtp.cpp): it
 # segfaulted on these, ran out of memory, or took truncated data with exit 0.
 foreach(f bad_vtk_lowercase_ascii_truncated bad_vtk_points_overflow bad_vtk_negative_size bad_vtk_short_normals
     bad_vtk_binary_truncated_polygons bad_vtk_binary_cell_too_big bad_vtk_binary_huge_count

@@ -845,7 +845,7 @@ TEST(ReadVtk, XmlPolyDataKeepsPolygonsAndDoubles) {
   EXPECT_TRUE(m.report.messages.empty()) << joined(m.report.messages);
 }
 
-// Valid files in the layouts the checks walk (vtk_check.cpp): binary legacy, 5.1 with METADATA
+// Valid files in the layouts the checks walk (vtk_check_legacy.cpp, vtk_check_vtp.cpp): binary legacy, 5.1 with METADATA
 // blocks (cut out before VTK reads), XML inline zlib-compressed and appended raw.
 TEST(ReadVtk, checkedLayoutsLoadWhole) {
   for (const char* f : {"ok_cube_binary.vtk", "ok_cube_binary.vtp", "ok_cube_appended.vtp"}) {
@@ -973,7 +973,7 @@ const BadCase kBad[] = {
     {"OmTwoDimensionalPositions", "bad_om_positions_2d.om", "byte 16", "positions of 2"},
     {"OmNanCoordinate", "bad_om_nan.om", "vertex 3", "not a finite number"},
     {"OmVersion1FaceIndexOutOfRange", "bad_om_v1_index_range.om", "face 4", "vertex 8"},
-    // Legacy .vtk, checked before VTK 9.1 sees it (vtk_check.cpp): it segfaulted on the cell
+    // Legacy .vtk, checked before VTK 9.1 sees it (vtk_check_legacy.cpp): it segfaulted on the cell
     // lists, allocated whatever a count said, or took truncated data as read.
     {"VtkLowercaseAsciiTruncatedPolygons", "bad_vtk_lowercase_ascii_truncated.vtk", "line 11",
      "the file ends where POLYGONS value 3 should be"},

@@ -12,7 +12,7 @@ add_executable(fuzz_scene fuzz_scene.cpp)
 target_link_libraries(fuzz_scene PRIVATE meshlit::lighting)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
 target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
-# .om through meshlit's own reader; legacy .vtk and .vtp through the checks in vtk_check.cpp
+# .om through meshlit's own reader; legacy .vtk and .vtp through the checks in vtk_check_legacy.cpp and vtk_check_vtp.cpp
 # and then VTK's readers (issue 10). They take bytes, as read_mesh_file hands them on.
 add_executable(fuzz_om fuzz_om.cpp)
 add_executable(fuzz_vtk fuzz_vtk.cpp)
