@@ -204,8 +204,8 @@ int bench_render(const BenchOptions& o) {
       return 0.0;
     };
     std::printf(
-        "ratios (meshlit / stock; goals: flat, gouraud <= 1, phong <= 1.15; file to PNG <= 1.0 at "
-        "20k, <= 0.8 at 1M)\n");
+        "ratios (meshlit / stock; issue 12's goals: each steady frame <= 1.0; file to PNG is "
+        "in this process, without process start: `meshlit-bench pipeline` measures the goal)\n");
     for (const Row& r : rows) {
       const std::size_t at = r.name.find(" meshlit frame");
       if (at == std::string::npos) continue;

@@ -234,9 +234,10 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
     fixed.camera.position = p;
     fixed.camera.focal_point = fp;
     fixed.camera.view_up = up;
-    double range[2];
-    cam->GetClippingRange(range);
-    fixed.camera.clipping_range = std::array<double, 2>{range[0], range[1]};
+    // The scene's own clipping range, or none: each turned frame is then fitted to the mesh
+    // as it is turned (the first frame's range, kept, had cut the others: a bar turned 90°
+    // was drawn black, a review).
+    fixed.camera.clipping_range = scene.camera.clipping_range;
     const int n = std::max(o.frames_turn, o.frames_orbit);
     for (int k = 0; k < n; ++k) {
       const double degrees = 360.0 * k / n;
@@ -246,7 +247,10 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
         view.set_scene(turned_scene, front, back, !o.no_specialize);
       } else if (k > 0) {
         cam->Azimuth(360.0 / n);
-        view.renderer()->ResetCameraClippingRange();
+        if (const auto& range = scene.camera.clipping_range)
+          apply_clipping_range(view.renderer(), (*range)[0], (*range)[1]);
+        else
+          view.renderer()->ResetCameraClippingRange();
       }
       overlays.update(view, o.overlay_flags);
       window->Render();

@@ -349,9 +349,10 @@ class Legacy {
       if (starts(l, "component_names")) {
         if (names_done) fail(at, "a second COMPONENT_NAMES in one METADATA block");
         names_done = true;
+        // One line a component, empty where it has no name (vtkDataWriter writes those too).
         for (long long c = 0; c < comps; ++c)
-          if (!next_line(line) || line.empty())
-            fail(line_at, "METADATA COMPONENT_NAMES: the block ends after " + std::to_string(c) +
+          if (!next_line(line))
+            fail(line_at, "METADATA COMPONENT_NAMES: the file ends after " + std::to_string(c) +
                               " of the array's " + std::to_string(comps) + " component names");
       } else if (starts(l, "information")) {
         if (info_done) fail(at, "a second INFORMATION in one METADATA block");

@@ -544,8 +544,13 @@ class Vtp {
   // The array must hold `tuples` tuples; returns the number of values VTK will hold.
   u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what) const {
     const std::string type = attr(a, "type");
-    // Strings take at least their terminating byte each (in ASCII, a word: the character codes
-    // are written as numbers), bits an eighth; an unknown type is held to a byte a value.
+    // A type VTK's XML reader does not know: for a FieldData array it read past the data and
+    // crashed (no type at all is what its writer gives a vtkVariantArray). Strings take at
+    // least their terminating byte each (in ASCII, a word: the character codes are written
+    // as numbers), bits an eighth.
+    if (type.empty()) fail(a.at, what + " has no type");
+    if (word_size(type) == 0 && type != "String" && type != "Bit" && type != "IdType")
+      fail(a.at, what + ": type '" + type + "' is not one of VTK's XML data types");
     const unsigned ws = std::max(word_size(type), 1u);
     const bool bits = type == "Bit";
     const std::string nc_text = attr(a, "NumberOfComponents");

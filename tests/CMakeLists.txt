@@ -1,7 +1,8 @@
 # Unit tests (label "unit": no GL), and the commands run on real files (label "cli").
 include(GoogleTest)
 # In the sanitizer build the tests' own files are compiled at -O0 (every sanitizer still on):
-# meshlit's libraries and tools keep the build's -O1. Optimizing the test files was the
+# meshlit's libraries and tools keep the build's -O1 (but app/offscreen_osmesa.cpp, built
+# into render_tests, is -O0 there). Optimizing the test files was the
 # larger part of that build's time (tests/read_test.cpp: 61 s at -O1, 29 s at -O0).
 if(MESHLIT_SANITIZE AND NOT MESHLIT_FUZZ)
   add_compile_options(-O0)
@@ -454,3 +455,6 @@ output_test(batch_outputFolderUnder_aFile cli "echo x > f && ${expect} 1 'f/d: c
 # The benchmark runs (a short list).
 add_test(NAME bench_batchQuick COMMAND env -u DISPLAY $<TARGET_FILE:meshlit-bench> batch --items 6 --size 64x48 --dir ${out})
 set_tests_properties(bench_batchQuick PROPERTIES LABELS "cli;osmesa" PASS_REGULAR_EXPRESSION "images identical to the single calls': 6 of 6")
+# --turntable: each frame fitted as the mesh turns, with or without the scene's own range.
+add_test(NAME shot_turntableFramesAreEachFitted COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/turntable_clipping_test.py ${shot} ${cube} ${out}/turntable)
+set_tests_properties(shot_turntableFramesAreEachFitted PROPERTIES LABELS "cli;osmesa")

@@ -10,49 +10,12 @@ At the image's centre n.l = 1, so by the contract's equation:
 Given APP (the desktop app, under xvfb-run), it is checked the same way through --screenshot.
 """
 import os
-import struct
 import subprocess
 import sys
 import tempfile
-import zlib
 
-
-def centre_pixel(path):
-    data = open(path, 'rb').read()
-    assert data[:8] == b'\x89PNG\r\n\x1a\n', path + ': not a PNG'
-    i, idat = 8, b''
-    while i < len(data):
-        n = struct.unpack('>I', data[i:i + 4])[0]
-        kind, chunk = data[i + 4:i + 8], data[i + 8:i + 8 + n]
-        i += 12 + n
-        if kind == b'IHDR':
-            w, h, depth, colour = struct.unpack('>IIBB', chunk[:10])
-        elif kind == b'IDAT':
-            idat += chunk
-    assert depth == 8 and colour in (2, 6), path + ': expected 8-bit RGB or RGBA'
-    bpp = 3 if colour == 2 else 4
-    raw, stride, prev, k, rows = zlib.decompress(idat), w * bpp, bytearray(w * bpp), 0, []
-    for _ in range(h):  # PNG's row filters undone
-        f, line = raw[k], bytearray(raw[k + 1:k + 1 + stride])
-        k += 1 + stride
-        for x in range(stride):
-            a = line[x - bpp] if x >= bpp else 0
-            b = prev[x]
-            c = prev[x - bpp] if x >= bpp else 0
-            if f == 1:
-                line[x] = (line[x] + a) & 255
-            elif f == 2:
-                line[x] = (line[x] + b) & 255
-            elif f == 3:
-                line[x] = (line[x] + ((a + b) >> 1)) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line)
-        prev = line
-    x, y = w // 2, h // 2
-    return tuple(rows[y][x * bpp:x * bpp + 3])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from png_pixels import centre_pixel  # noqa: E402
 
 
 def check(label, png, want):

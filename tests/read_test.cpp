@@ -876,6 +876,19 @@ TEST(ReadVtk, metadataBlocksAsVtk9WritesThemAreRead) {
   }
 }
 
+// An array with only some components named: vtkDataWriter writes an empty line for each
+// unnamed one (the file is its own, from VTK 9's Python), and the block ends after them
+// (a review: the empty first name was taken for the block's end, and the file refused).
+TEST(ReadVtk, componentNamesWithUnnamedComponentsAreRead) {
+  for (const char* f :
+       {"ok_vtk9_metadata_partial_names.vtk", "ok_vtk9_metadata_partial_names_binary.vtk"}) {
+    const LoadedMesh m = meshlit::read_mesh_file(data(f));
+    EXPECT_EQ(m.mesh.n_vertices(), 4u) << f;
+    EXPECT_EQ(m.mesh.n_faces(), 1u) << f;
+    EXPECT_EQ(point(m, 2), Vec3d(1, 1, 0)) << f;
+  }
+}
+
 TEST(ReadVtk, LegacyTriangleStripBecomesConsistentTriangles) {
   const LoadedMesh m = meshlit::read_mesh_file(data("ok_strip.vtk"));
   EXPECT_EQ(m.format, "vtk");
@@ -1034,8 +1047,13 @@ const BadCase kBad[] = {
      "'POLYGONS 1 5'"},
     {"VtkMetadataKeyWithoutData", "bad_vtk_metadata_key_without_data.vtk", "line 10",
      "INFORMATION 1 (line 8): key L2_NORM_RANGE has no DATA line after its NAME line"},
-    {"VtkMetadataComponentNamesShort", "bad_vtk_metadata_component_names_short.vtk", "line 10",
-     "METADATA COMPONENT_NAMES: the block ends after 1 of the array's 3 component names"},
+    // A FieldData array of no type, or of one VTK's XML reader does not know, crashed VTK
+    // (a review; no type is what VTK's writer gives a vtkVariantArray).
+    {"VtpFieldDataArrayWithoutType", "bad_vtp_fielddata_no_type.vtp", "line 4", "has no type"},
+    {"VtpFieldDataArrayOfUnknownType", "bad_vtp_fielddata_unknown_type.vtp", "line 4",
+     "is not one of VTK's XML data types"},
+    {"VtkMetadataComponentNamesShort", "bad_vtk_metadata_component_names_short.vtk", "line 14",
+     "METADATA COMPONENT_NAMES: the file ends after 1 of the array's 3 component names"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};
