@@ -14,6 +14,10 @@ FaceAdder::FaceAdder(Mesh& mesh, std::uint32_t walk_limit)
   halfedges_.assign(keys_.size(), -1);
   shift_ = 64 - 10;
   for (std::size_t e = 0; e < mesh.n_edges(); ++e) count_edge(HH(int(2 * e)));
+  table_crossed();
+}
+
+void FaceAdder::table_crossed() {
   for (const VH v : crossed_) {
     const HH start = m_.halfedge_handle(v);
     HH h = start;
@@ -204,15 +208,7 @@ Mesh::FaceHandle FaceAdder::add_face(const VH* v, std::size_t n) {
     } while (h != start);
   }
   // The vertices that went past the limit, now that their edges are linked about them.
-  for (const VH c : crossed_) {
-    const HH start = m_.halfedge_handle(c);
-    HH h = start;
-    do {
-      insert_edge(h);
-      h = m_.cw_rotated_halfedge_handle(h);
-    } while (h != start);
-  }
-  crossed_.clear();
+  table_crossed();
   return f;
 }
 

@@ -52,6 +52,7 @@ class FaceAdder {
   Mesh::HalfedgeHandle walk(Mesh::VertexHandle from, Mesh::VertexHandle to) const;
   void insert_edge(Mesh::HalfedgeHandle h);  // unless already there
   void count_edge(Mesh::HalfedgeHandle h);   // at both ends; a vertex past the limit is tabled
+  void table_crossed();  // the edges about each vertex of crossed_, which it then empties
   void grow();
 
   Mesh& m_;

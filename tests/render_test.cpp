@@ -1210,6 +1210,21 @@ TEST(PhongScale, interpolatedNormalAtATinyScale) {
   }
 }
 
+namespace {
+
+// White by the ambient term alone (no light), so that coverage is all a check counts.
+const char* const kWhiteByAmbient = R"("global_ambient": [1, 1, 1, 1], "lights": [],
+    "material": {"ambient": [1, 1, 1, 1]})";
+
+// A 64x48 scene seen from (0, 0, 5) towards the origin, white where drawn, with `range`.
+Scene unlit_plane_seen_from_5(const char* range) {
+  return scene_json(std::string(R"({"size": [64, 48], )") + kWhiteByAmbient + R"(,
+      "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+                 "clipping_range": )" + range + "}}");
+}
+
+}  // namespace
+
 // A wide given range clips what it clips and no more, and the depth buffer still sorts the
 // faces: a cube 7 from the eye under [1e-6, 1e6] had shown its back faces through the front
 // ones, and under [1e-8, 1e8] (float's depth rounding to the far plane) was not drawn at all.
@@ -1236,13 +1251,7 @@ TEST(ClippingImage, aWideRangeDrawsWhatTheFittedOneDraws) {
     if (off) write_png(::testing::TempDir() + "wideRange-render.png", r.image);
     EXPECT_EQ(off, 0) << "pixels off by more than 1 level from the fitted range's image";
   }
-  const std::string lit = R"("global_ambient": [1, 1, 1, 1], "lights": [],
-      "material": {"ambient": [1, 1, 1, 1]})";
-  auto plane_at = [&](const char* range) {
-    return scene_json(std::string(R"({"size": [64, 48], )") + lit + R"(,
-        "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
-                   "clipping_range": )" + range + "}}");
-  };
+  const auto plane_at = unlit_plane_seen_from_5;
   EXPECT_GT(covered(render(plane(4), plane_at("[1e-8, 1e8]")).image), 200u);  // depth span 0
   EXPECT_GT(covered(render(plane(4), plane_at("[4.99, 1e8]")).image), 200u);
   EXPECT_EQ(covered(render(plane(4), plane_at("[5.01, 1e8]")).image), 0u);
@@ -1253,13 +1262,8 @@ TEST(ClippingImage, aWideRangeDrawsWhatTheFittedOneDraws) {
 // [6, 10] (all background) and kept by [4, 10]. And the fitted range is fitted after zoom and
 // azimuth: a framed plane zoomed 3x or turned 60 degrees is still drawn whole.
 TEST(ClippingImage, theGivenRangeIsUsedAndTheFittedOneComesLast) {
-  const std::string lit = R"("global_ambient": [1, 1, 1, 1], "lights": [],
-      "material": {"ambient": [1, 1, 1, 1]})";
-  auto with_range = [&](const char* range) {
-    return scene_json(std::string(R"({"size": [64, 48], )") + lit + R"(,
-        "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
-                   "clipping_range": )" + range + "}}");
-  };
+  const std::string lit = kWhiteByAmbient;
+  const auto with_range = unlit_plane_seen_from_5;
   const LoadedMesh p = plane(4);
   EXPECT_EQ(covered(render(p, with_range("[6, 10]")).image), 0u);
   EXPECT_GT(covered(render(p, with_range("[4, 10]")).image), 200u);
