@@ -1,12 +1,5 @@
 # Unit tests (label "unit": no GL), and the commands run on real files (label "cli").
 include(GoogleTest)
-# In the sanitizer build the tests' own files are compiled at -O0 (every sanitizer still on):
-# meshlit's libraries and tools keep the build's -O1 (but app/offscreen_osmesa.cpp, built
-# into render_tests, is -O0 there). Optimizing the test files was the
-# larger part of that build's time (tests/read_test.cpp: 61 s at -O1, 29 s at -O0).
-if(MESHLIT_SANITIZE AND NOT MESHLIT_FUZZ)
-  add_compile_options(-O0)
-endif()
 
 add_executable(meshio_tests normals_test.cpp read_test.cpp atomic_file_test.cpp file_lines_test.cpp
   bulk_build_test.cpp)
@@ -290,12 +283,15 @@ output_test(out_genTerminatedLeavesNoTemporary cli "${killer} TERM open k ok.obj
 # a crash, an abort, a sanitizer report, exit 1 or a 10 s timeout fails, and the mutant is kept
 # in build/tests/mutants/failed/. In the sanitizer build (.ci/run) the same test runs under ASan.
 set(mutate ${CMAKE_CURRENT_SOURCE_DIR}/mutant_smoke.sh ${PROJECT_SOURCE_DIR}/scripts/mutants.py)
-add_test(NAME mutants_everyMeshFormat COMMAND ${mutate} ${out}/mutants-mesh 200 1 --files
+# MESHLIT_MUTANTS a file: 200 by default; .ci/run's sanitizer pass takes 100, where each
+# launch costs about three times as much.
+set(MESHLIT_MUTANTS 200 CACHE STRING "byte-mutants of each file in the mutants_* tests")
+add_test(NAME mutants_everyMeshFormat COMMAND ${mutate} ${out}/mutants-mesh ${MESHLIT_MUTANTS} 1 --files
   ${PROJECT_SOURCE_DIR}/data/meshes/cube.obj ${td}/ok_cube.off ${td}/ok_cube_ascii.ply ${td}/ok_cube_binary_le.ply
   ${td}/ok_cube_binary_be_float.ply ${td}/ok_cube_ascii.stl ${td}/ok_cube_binary.stl ${td}/ok_polys.vtp ${td}/ok_cube_binary.vtp
   ${td}/ok_strip.vtk ${td}/ok_cube_binary.vtk ${td}/ok_cube.om ${td}/ok_cube_attributes.om
   -- $<TARGET_FILE:meshlit-info> {})
-add_test(NAME mutants_scene COMMAND ${mutate} ${out}/mutants-scene 200 2 --files ${scenes}/spotlight.json
+add_test(NAME mutants_scene COMMAND ${mutate} ${out}/mutants-scene ${MESHLIT_MUTANTS} 2 --files ${scenes}/spotlight.json
   -- env -u DISPLAY ${shot} ${cube} --scene {} --size 32x24 -o ${out}/mutant.png)
 set_tests_properties(mutants_everyMeshFormat mutants_scene PROPERTIES LABELS cli TIMEOUT 900)
 # Control bytes a file holds are written as \xNN in the message, never sent to the terminal.
