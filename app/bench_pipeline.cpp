@@ -197,6 +197,9 @@ int stock_shot(const std::string& ply, const std::string& out, bool stats) {
   OffscreenContext context(800, 600);
   vtkGenericOpenGLRenderWindow* window = context.window();
   window->SetMultiSamples(0);
+  // VTK's default, which our glue turns off: a stock program on OSMesa (vtkOSOpenGLRenderWindow)
+  // copies each frame into the context's buffer.
+  window->SetFrameBlitModeToBlitToHardware();
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   vtkNew<vtkPolyDataMapper> mapper;

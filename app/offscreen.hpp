@@ -31,7 +31,9 @@ class OffscreenContext {
   // The same memory check as the constructor; a no-op at the current size.
   void resize(int width, int height, int samples = 0);
 
-  // A VTK window drawing into this context (created on first use, owned here).
+  // A VTK window drawing into this context (created on first use, owned here). It renders into
+  // VTK's own framebuffers and leaves the context's buffer alone (no blit at the end of a
+  // frame): read its image with GetPixelData or vtkWindowToImageFilter, front buffer.
   vtkGenericOpenGLRenderWindow* window();
   std::string gl_version() const;
 

@@ -122,6 +122,11 @@ vtkGenericOpenGLRenderWindow* OffscreenContext::window() {
     w->SetIsCurrent(true);  // the context stays current: nothing else renders in this process
     w->SetReadyForRendering(true);
     w->SetOwnContext(false);
+    // VTK draws into framebuffers of its own and the image is read from them (GetPixelData of
+    // the front buffer reads VTK's display framebuffer). Its last copy, into OSMesa's buffer,
+    // is read by nothing here, and llvmpipe builds a shader for that copy at the first frame:
+    // about 20 ms of every process (docs/performance.md).
+    w->SetFrameBlitModeToNoBlit();
     impl_->window = w;
   }
   return impl_->window;
