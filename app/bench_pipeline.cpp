@@ -197,9 +197,9 @@ int stock_shot(const std::string& ply, const std::string& out, bool stats) {
   OffscreenContext context(800, 600);
   vtkGenericOpenGLRenderWindow* window = context.window();
   window->SetMultiSamples(0);
-  // VTK's default, which our glue turns off: a stock program on OSMesa (vtkOSOpenGLRenderWindow)
-  // copies each frame into the context's buffer.
-  window->SetFrameBlitModeToBlitToHardware();
+  // The glue's window, as meshlit-shot's: no copy of the frame into OSMesa's buffer, which VTK
+  // makes by default and neither side reads (equal work: the copy is the glue's, not the
+  // pipeline's; docs/performance.md has both sides with it as well).
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   vtkNew<vtkPolyDataMapper> mapper;
