@@ -403,7 +403,6 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   normals->SetNumberOfComponents(3);
   normals->SetName("Normals");
   const std::size_t nc = table.corner_vertex.size();
-  std::vector<vtkIdType> render_vertex;
   vtkNew<vtkFloatArray> face_values;  // flat
   if (flat) {
     const std::size_t nv = table.points.size();
@@ -430,7 +429,6 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     normals->SetNumberOfTuples(vtkIdType(nc));
     double* pp = xyz->GetPointer(0);
     float* np = normals->GetPointer(0);
-    render_vertex.resize(nc);
     for (std::size_t face = 0; face < table.face_count(); ++face)
       for (std::size_t c = table.face_start[face]; c < table.face_start[face + 1]; ++c) {
         const Vec3d& p = table.points[table.corner_vertex[c]];
@@ -450,7 +448,6 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
           pp[3 * c + k] = p[k];
           np[3 * c + k] = float(fn[k]);
         }
-        render_vertex[c] = vtkIdType(c);
       }
   } else {
     const std::size_t slots = n.vertex.size();
@@ -465,8 +462,6 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
         np[3 * s + k] = float(n.vertex[s][k]);
       }
     }
-    render_vertex.resize(nc);
-    for (std::size_t c = 0; c < nc; ++c) render_vertex[c] = vtkIdType(n.slot_of_corner(table, c));
   }
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
@@ -512,9 +507,13 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
     const std::uint32_t b = table.face_start[face], e = table.face_start[face + 1];
     for (std::uint32_t c = b + 1; c + 1 < e; ++c, ++t) {
       off[t] = std::int32_t(3 * t);
-      // Flat draws the file's vertices themselves.
+      // The vertex drawn at corner k: flat draws the file's vertices themselves, the file's
+      // corner normals a vertex a corner, and the others a vertex a normal slot. Asked per
+      // corner rather than tabled: a table was 24 MB at 1M faces, all of it page faults.
       auto vertex = [&](std::uint32_t k) {
-        return std::int32_t(flat ? vtkIdType(table.corner_vertex[k]) : render_vertex[k]);
+        return std::int32_t(flat         ? table.corner_vertex[k]
+                            : per_corner ? k
+                                         : n.slot_of_corner(table, k));
       };
       con[3 * t] = vertex(b);
       con[3 * t + 1] = vertex(c);
