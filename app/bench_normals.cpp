@@ -92,9 +92,10 @@ int bench_normals(const BenchOptions& o) {
   FaceTable table;
   const Timing t_table = time_it(o.runs, [&] { table = face_table(mesh); });
   emit({"face_table", t_table, {}, false}, {});
-  // The table as meshlit-shot takes it: from the record a reader keeps while it builds the
-  // mesh (LoadedMesh::face_start, corner_vertex), which is copied, not walked.
-  double t_record = 0;
+  // The table from the record a reader keeps while it builds the mesh (LoadedMesh::face_start,
+  // corner_vertex): copied (face_table), or viewed where it lies (recorded_face_table, the
+  // renderer's way since this stop: its cost is the extent's pass over the points).
+  double t_record = 0, t_view = 0;
   {
     std::vector<std::array<double, 3>> p(nv);
     for (std::size_t v = 0; v < nv; ++v)
@@ -108,6 +109,10 @@ int bench_normals(const BenchOptions& o) {
     const Timing t = time_it(o.runs, [&] { from_record = face_table(read); });
     t_record = t.median_ms;
     emit({"face_table(reader's record)", t, {}, false}, {});
+    FaceTableView view;
+    const Timing tv = time_it(o.runs, [&] { recorded_face_table(read, view); });
+    t_view = tv.median_ms;
+    emit({"recorded_face_table(a view)", tv, {}, false}, {});
   }
   FaceTable table_adj;
   const Timing t_table_adj = time_it(o.runs, [&] { table_adj = face_table(mesh, true); });
@@ -301,9 +306,12 @@ int bench_normals(const BenchOptions& o) {
                 om / newell_uniform_double);
     std::printf("  update_normals / (reader's record + newell+uniform+double+2threads)  %.2f\n",
                 om / (t_record + newell_uniform_double_2t));
-    std::printf("  update_normals / (reader's record + newell+uniform+double+2threads+vertex_only)"
-                "  %.2f  (the renderer's call; goal >= 2)\n",
+    std::printf("  update_normals / (reader's record copied + newell+uniform+double+2threads+vertex_only)"
+                "  %.2f\n",
                 om / (t_record + vertex_only_2t));
+    std::printf("  update_normals / (recorded view + newell+uniform+double+2threads+vertex_only)"
+                "  %.2f  (the renderer's call; goal >= 2)\n",
+                om / (t_view + vertex_only_2t));
     std::printf("  update_normals / newell+uniform+double+2threads+vertex_only, table built  %.2f"
                 "  (goal >= 3)\n",
                 om / vertex_only_2t);

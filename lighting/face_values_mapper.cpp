@@ -20,7 +20,7 @@ std::size_t flat_triangle_limit(long long max_texels) {
   return std::size_t(texels / 2);
 }
 
-void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_normals,
+void fill_face_values(const FaceTableView& table, const std::vector<Vec3d>& face_normals,
                       vtkFloatArray* out) {
   std::size_t triangles = 0;
   for (std::size_t face = 0; face < table.face_count(); ++face)

@@ -27,7 +27,7 @@ std::size_t flat_triangle_limit(long long max_texels);
 
 // Fills `out` (named kFaceValuesArray) with each drawn triangle's values, the triangles in the
 // order they are drawn: each face's fan from its first corner, faces in order.
-void fill_face_values(const FaceTable& table, const std::vector<Vec3d>& face_normals,
+void fill_face_values(const FaceTableView& table, const std::vector<Vec3d>& face_normals,
                       vtkFloatArray* out);
 
 class FaceValuesMapper : public vtkOpenGLPolyDataMapper {

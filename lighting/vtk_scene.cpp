@@ -346,7 +346,14 @@ vtkRenderer* SceneView::renderer() {
 void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool creases = scene.normals.crease_angle_degrees < 180;
-  const FaceTable table = face_table(lm, creases);  // normals follow the file's vertices
+  // Normals follow the file's vertices. The reader's record serves as the table as it is;
+  // creases need adjacency, and a mesh without a record needs the walk: those are built.
+  FaceTable built;
+  FaceTableView table;
+  if (creases || !recorded_face_table(lm, table)) {
+    built = face_table(lm, creases);
+    table = built;
+  }
   NormalOptions o;
   o.face = scene.normals.face == FaceNormalSource::newell ? FaceNormalMethod::newell
                                                           : FaceNormalMethod::cross;

@@ -46,7 +46,7 @@ bool parse(const std::string& s, VertexWeighting& w) {
 
 namespace {
 // The extent the table's points span (FaceTable::extent).
-double table_extent(const std::vector<Vec3d>& points) {
+double table_extent(ArrayView<Vec3d> points) {
   Vec3d lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
   for (const Vec3d& p : points) {
     lo.minimize(p);
@@ -98,12 +98,36 @@ FaceTable face_table(const Mesh& mesh, bool with_adjacency) {
   return t;
 }
 
+namespace {
+// Whether the reader's record of the faces is the walk's result, without the walk (at 1M
+// faces the walk is about 15 ms of pointer chasing).
+bool has_record(const LoadedMesh& m) {
+  return m.face_start.size() == m.mesh.n_faces() + 1 &&
+         m.corner_vertex.size() == m.face_start.back();
+}
+bool has_copies(const LoadedMesh& m) {
+  return m.mesh.n_vertices() > m.file_vertex_count && m.file_vertex.size() == m.mesh.n_vertices();
+}
+}  // namespace
+
+bool recorded_face_table(const LoadedMesh& m, FaceTableView& out) {
+  if (!has_record(m)) return false;
+  FaceTableView t;
+  t.points = ArrayView<Vec3d>(m.mesh.points(), m.mesh.n_vertices());  // contiguous in OpenMesh
+  t.extent = table_extent(t.points);
+  t.face_start = m.face_start;
+  t.corner_vertex = m.corner_vertex;
+  if (has_copies(m)) {
+    t.file_vertex = m.file_vertex;
+    t.file_vertices = m.file_vertex_count;
+  }
+  out = t;
+  return true;
+}
+
 FaceTable face_table(const LoadedMesh& m, bool with_adjacency) {
-  const std::size_t nf = m.mesh.n_faces();
-  // The reader's record of the faces is the walk's result, without the walk (at 1M faces the
-  // walk is about 15 ms of pointer chasing). Adjacency needs the half-edges anyway.
-  const bool recorded = !with_adjacency && m.face_start.size() == nf + 1 &&
-                        m.corner_vertex.size() == m.face_start.back();
+  // Adjacency needs the half-edges anyway.
+  const bool recorded = !with_adjacency && has_record(m);
   FaceTable t;
   if (recorded) {
     t.points.assign(m.mesh.points(), m.mesh.points() + m.mesh.n_vertices());
@@ -113,7 +137,7 @@ FaceTable face_table(const LoadedMesh& m, bool with_adjacency) {
   } else {
     t = face_table(m.mesh, with_adjacency);
   }
-  if (m.mesh.n_vertices() > m.file_vertex_count && m.file_vertex.size() == m.mesh.n_vertices()) {
+  if (has_copies(m)) {
     t.file_vertex = m.file_vertex;
     t.file_vertices = m.file_vertex_count;
   }
@@ -190,7 +214,7 @@ struct FaceGeom {
   double area_w = 0;  // area / extent^2
 };
 
-[[gnu::always_inline]] inline FaceGeom face_geom(const FaceTable& t, std::size_t f,
+[[gnu::always_inline]] inline FaceGeom face_geom(const FaceTableView& t, std::size_t f,
                                                  FaceNormalMethod method, bool want_area,
                                                  std::vector<const Vec3d*>& scratch,
                                                  bool want_s = false) {
@@ -232,7 +256,7 @@ struct FaceGeom {
 }  // namespace
 
 template <class T>
-void compute_face_normals(const FaceTable& t, FaceNormalMethod method,
+void compute_face_normals(const FaceTableView& t, FaceNormalMethod method,
                           std::vector<typename Normals<T>::Vec>& out) {
   const std::size_t nf = t.face_count();
   out.resize(nf);
@@ -389,7 +413,7 @@ void join_edge_sides(const EdgeSide* s, std::size_t k, const std::vector<Vec3d>&
 // whose faces' normals differ by at most the crease angle share a slot. `corner_file` is each
 // corner's file vertex (t.corner_vertex itself when the table has no copies).
 template <class T>
-void crease_slots(const FaceTable& t, const std::uint32_t* corner_file, double crease_degrees,
+void crease_slots(const FaceTableView& t, const std::uint32_t* corner_file, double crease_degrees,
                   Normals<T>& out) {
   const std::size_t nc = t.corner_vertex.size(), nfv = t.file_vertex_count();
   const double limit = crease_degrees * M_PI / 180;
@@ -503,7 +527,7 @@ void in_parallel(A&& here, B&& there) {
 }  // namespace
 
 template <class T>
-void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out) {
+void compute_normals(const FaceTableView& t, const NormalOptions& o, Normals<T>& out) {
   using Vec = V3<T>;
   const std::size_t nf = t.face_count(), nv = t.vertex_count();
   const bool creases = o.crease_angle_degrees < 180;
@@ -812,10 +836,10 @@ void compute_normals(const FaceTable& t, const NormalOptions& o, Normals<T>& out
   }
 }
 
-template void compute_face_normals<float>(const FaceTable&, FaceNormalMethod, std::vector<Vec3f>&);
-template void compute_face_normals<double>(const FaceTable&, FaceNormalMethod, std::vector<Vec3d>&);
-template void compute_normals<float>(const FaceTable&, const NormalOptions&, Normals<float>&);
-template void compute_normals<double>(const FaceTable&, const NormalOptions&, Normals<double>&);
+template void compute_face_normals<float>(const FaceTableView&, FaceNormalMethod, std::vector<Vec3f>&);
+template void compute_face_normals<double>(const FaceTableView&, FaceNormalMethod, std::vector<Vec3d>&);
+template void compute_normals<float>(const FaceTableView&, const NormalOptions&, Normals<float>&);
+template void compute_normals<double>(const FaceTableView&, const NormalOptions&, Normals<double>&);
 
 Vec3d newell_normal(const Vec3d* p, std::size_t n) {
   assert(n >= 3 && "newell_normal: a polygon needs 3 points");

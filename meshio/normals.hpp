@@ -65,7 +65,8 @@ bool parse(const std::string& s, VertexWeighting& w);
 constexpr std::uint32_t kNoCorner = 0xffffffffu;
 
 // The mesh as flat arrays: face f's corners are face_start[f] .. face_start[f+1]-1, in the
-// face's vertex order (the file's order). Built once per mesh; the renderer keeps one.
+// face's vertex order (the file's order). Built once per mesh; the renderer reads the reader's
+// record through a FaceTableView instead where it can (recorded_face_table).
 struct FaceTable {
   std::vector<Vec3d> points;                 // per mesh vertex
   std::vector<std::uint32_t> face_start;     // n_faces + 1 entries
@@ -92,11 +93,61 @@ struct FaceTable {
   }
 };
 
+// A read-only view of a table's arrays, held elsewhere (a FaceTable, or the record a reader
+// keeps in a LoadedMesh): what the normals read. Valid while those arrays live unchanged.
+template <class T>
+struct ArrayView {
+  const T* ptr = nullptr;
+  std::size_t count = 0;
+  ArrayView() = default;
+  ArrayView(const T* p, std::size_t n) : ptr(p), count(n) {}
+  ArrayView(const std::vector<T>& v) : ptr(v.data()), count(v.size()) {}  // NOLINT: implicit
+  const T& operator[](std::size_t i) const { return ptr[i]; }
+  std::size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  const T* data() const { return ptr; }
+  const T* begin() const { return ptr; }
+  const T* end() const { return ptr + count; }
+  const T& back() const { return ptr[count - 1]; }
+};
+
+// FaceTable's fields, as views: the same names and meanings.
+struct FaceTableView {
+  ArrayView<Vec3d> points;
+  ArrayView<std::uint32_t> face_start, corner_vertex, corner_across, file_vertex;
+  double extent = 1;
+  std::size_t file_vertices = 0;
+
+  FaceTableView() = default;
+  FaceTableView(const FaceTable& t)  // NOLINT: implicit, every FaceTable is one
+      : points(t.points),
+        face_start(t.face_start),
+        corner_vertex(t.corner_vertex),
+        corner_across(t.corner_across),
+        file_vertex(t.file_vertex),
+        extent(t.extent),
+        file_vertices(t.file_vertices) {}
+  std::size_t face_count() const { return face_start.empty() ? 0 : face_start.size() - 1; }
+  std::size_t vertex_count() const { return points.size(); }
+  std::size_t file_vertex_count() const {
+    return file_vertex.empty() ? points.size() : file_vertices;
+  }
+  std::uint32_t file_vertex_of(std::uint32_t v) const {
+    return file_vertex.empty() ? v : file_vertex[v];
+  }
+};
+
 // The table of a bare mesh: every vertex is taken for a vertex of its own (no copies).
 FaceTable face_table(const Mesh& mesh, bool with_adjacency = false);
 // The table of a mesh read from a file: as above, plus FaceTable::file_vertex where the loader
 // made copies, so that normals follow the file's vertices. Use this one for a LoadedMesh.
 FaceTable face_table(const LoadedMesh& mesh, bool with_adjacency = false);
+// The same table without a copy: a view of the mesh's points and of the faces' record its
+// reader kept (LoadedMesh::face_start, corner_vertex, file_vertex), where there is one; false
+// where there is none (a mesh not made by a reader, or one changed since) and `out` is left
+// as it was. No adjacency: creases need face_table(mesh, true). Valid while `mesh` lives
+// unchanged.
+bool recorded_face_table(const LoadedMesh& mesh, FaceTableView& out);
 
 struct NormalOptions {
   FaceNormalMethod face = FaceNormalMethod::newell;
@@ -127,19 +178,19 @@ struct Normals {
   std::vector<std::uint32_t> corner_slot;
   std::vector<std::uint32_t> slot_vertex;
 
-  std::size_t slot_of_corner(const FaceTable& t, std::size_t c) const {
+  std::size_t slot_of_corner(const FaceTableView& t, std::size_t c) const {
     return corner_slot.empty() ? t.corner_vertex[c] : corner_slot[c];
   }
 };
 
 // Face normals only (what flat shading needs), rounded to T.
 template <class T>
-void compute_face_normals(const FaceTable& table, FaceNormalMethod method,
+void compute_face_normals(const FaceTableView& table, FaceNormalMethod method,
                           std::vector<typename Normals<T>::Vec>& out);
 
 // Face and vertex normals. Creases need a table built with_adjacency (asserted).
 template <class T>
-void compute_normals(const FaceTable& table, const NormalOptions& options, Normals<T>& out);
+void compute_normals(const FaceTableView& table, const NormalOptions& options, Normals<T>& out);
 
 // Single-polygon forms, for tests and tools: the unnormalized N of the definitions above for
 // points p[0..n-1], returned divided by s^2 where s is the polygon's extent (so it neither

@@ -1114,6 +1114,26 @@ TEST(FaceTableFromTheReader, isTheHalfedgeWalkForEveryTestFile) {
     for (std::size_t v = 0; v < walked.points.size(); ++v)
       EXPECT_EQ(recorded.points[v], walked.points[v]) << "vertex " << v;
     EXPECT_EQ(recorded.extent, walked.extent);
+    // The renderer's view of the same record, without the copy: the same arrays, and the
+    // same normals to the bit.
+    FaceTableView view;
+    ASSERT_TRUE(recorded_face_table(lm, view));
+    EXPECT_EQ(std::vector<std::uint32_t>(view.face_start.begin(), view.face_start.end()),
+              recorded.face_start);
+    EXPECT_EQ(std::vector<std::uint32_t>(view.corner_vertex.begin(), view.corner_vertex.end()),
+              recorded.corner_vertex);
+    EXPECT_EQ(std::vector<std::uint32_t>(view.file_vertex.begin(), view.file_vertex.end()),
+              recorded.file_vertex);
+    EXPECT_EQ(view.file_vertex_count(), recorded.file_vertex_count());
+    ASSERT_EQ(view.points.size(), recorded.points.size());
+    for (std::size_t v = 0; v < view.points.size(); ++v)
+      EXPECT_EQ(view.points[v], recorded.points[v]) << "vertex " << v;
+    EXPECT_EQ(view.extent, recorded.extent);
+    Normals<double> from_view, from_table;
+    compute_normals(view, NormalOptions{}, from_view);
+    compute_normals(recorded, NormalOptions{}, from_table);
+    EXPECT_EQ(from_view.vertex, from_table.vertex);
+    EXPECT_EQ(from_view.face, from_table.face);
     ++files;
     if (lm.mesh.n_vertices() > lm.file_vertex_count) ++with_copies;
   }
@@ -1131,6 +1151,9 @@ TEST(FaceTableFromTheReader, aRecordThatNoLongerFitsIsNotUsed) {
   const FaceTable t = face_table(lm);
   EXPECT_EQ(t.face_count(), lm.mesh.n_faces());
   EXPECT_EQ(t.corner_vertex, face_table(lm.mesh).corner_vertex);
+  FaceTableView untouched;
+  EXPECT_FALSE(recorded_face_table(lm, untouched)) << "no view of a record that no longer fits";
+  EXPECT_EQ(untouched.face_count(), 0u);
 }
 
 // Quads first, triangles after: the second thread's half is all triangles (the loop for
