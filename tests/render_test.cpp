@@ -1098,6 +1098,45 @@ TEST(PhongFold, faceNormalFollowsTheWindingThroughAMirror) {
   }
 }
 
+// The file's corner normals draw a vertex a corner, so the triangles must index those corners,
+// not the mesh's vertices (one quad's corners are its vertices, in order, and cannot tell the
+// two apart). Two quads sharing an edge: corners 0..7 on vertices 0..5. A flat sheet whose
+// stored normal is its true one, lit from +z with the default material: 0.2 * 0.2 + 0.8 ->
+// 214 at every pixel it covers, and it covers the very pixels it covers with computed
+// normals (the same triangles).
+TEST(FileNormals, aSheetOfTwoQuadsCoversWhatItCoversWithComputedNormals) {
+  const LoadedMesh sheet = read_mesh_bytes(
+      "v -1 -1 0\nv 0 -1 0\nv 1 -1 0\nv -1 1 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n"
+      "f 1//1 2//1 5//1 4//1\nf 2//1 3//1 6//1 5//1\n",
+      "obj", "sheet.obj");
+  ASSERT_EQ(sheet.file_corner_normals.size(), 8u);
+  for (const char* shading : {"gouraud", "phong"}) {
+    SCOPED_TRACE(shading);
+    auto scene = [&](const char* vertex) {
+      return with(std::string(R"("normals": {"vertex": ")") + vertex + R"("}, "shading": ")" +
+                  shading + R"(", "lights": [{"position": [0, 0, 1, 0]}])");
+    };
+    const Render file = render(sheet, scene("file")), computed = render(sheet, scene("uniform"));
+    std::size_t covered = 0, differ = 0, off = 0;
+    for (int y = 0; y < file.image.h; ++y)
+      for (int x = 0; x < file.image.w; ++x) {
+        const glm::ivec3 a = file.image.at(x, y), b = computed.image.at(x, y);
+        differ += (a == glm::ivec3(0)) != (b == glm::ivec3(0));
+        if (a == glm::ivec3(0)) continue;
+        ++covered;
+        off += glm::any(glm::greaterThan(glm::abs(a - glm::ivec3(214)), glm::ivec3(1)));
+      }
+    EXPECT_GT(covered, 1000u) << "the sheet is not in view";
+    EXPECT_EQ(differ, 0u) << "pixels covered with the file's normals and not with computed ones";
+    EXPECT_EQ(off, 0u) << "of " << covered << " pixels, not 214 +- 1";
+    if (differ || off) {
+      write_png(::testing::TempDir() + "sheetFileNormals-" + shading + "-render.png", file.image);
+      write_png(::testing::TempDir() + "sheetFileNormals-" + shading + "-computed.png",
+                computed.image);
+    }
+  }
+}
+
 // A file normal with no direction, or one past float's range, in every shading that uses the
 // file's normals. Before, a stored [0, 0, 0] lit Gouraud black (n = 0) and Phong fully (its
 // vanishing blend takes the face normal); [0, 0, 1e300] went to the GPU as inf. Now each is
