@@ -64,10 +64,28 @@ bool parse(const std::string& s, VertexWeighting& w);
 
 constexpr std::uint32_t kNoCorner = 0xffffffffu;
 
+// What both forms of the table (FaceTable, FaceTableView) answer from their arrays.
+template <class Table>
+struct TableCounts {
+  std::size_t face_count() const {
+    return self().face_start.empty() ? 0 : self().face_start.size() - 1;
+  }
+  std::size_t vertex_count() const { return self().points.size(); }
+  std::size_t file_vertex_count() const {
+    return self().file_vertex.empty() ? self().points.size() : self().file_vertices;
+  }
+  std::uint32_t file_vertex_of(std::uint32_t v) const {
+    return self().file_vertex.empty() ? v : self().file_vertex[v];
+  }
+
+ private:
+  const Table& self() const { return static_cast<const Table&>(*this); }
+};
+
 // The mesh as flat arrays: face f's corners are face_start[f] .. face_start[f+1]-1, in the
 // face's vertex order (the file's order). Built once per mesh; the renderer reads the reader's
 // record through a FaceTableView instead where it can (recorded_face_table).
-struct FaceTable {
+struct FaceTable : TableCounts<FaceTable> {
   std::vector<Vec3d> points;                 // per mesh vertex
   std::vector<std::uint32_t> face_start;     // n_faces + 1 entries
   std::vector<std::uint32_t> corner_vertex;  // per corner
@@ -82,15 +100,6 @@ struct FaceTable {
   // crease test uses the file's edges (corner_across is the mesh's, and is not used then).
   std::vector<std::uint32_t> file_vertex;
   std::size_t file_vertices = 0;  // with file_vertex only
-
-  std::size_t face_count() const { return face_start.empty() ? 0 : face_start.size() - 1; }
-  std::size_t vertex_count() const { return points.size(); }
-  std::size_t file_vertex_count() const {
-    return file_vertex.empty() ? points.size() : file_vertices;
-  }
-  std::uint32_t file_vertex_of(std::uint32_t v) const {
-    return file_vertex.empty() ? v : file_vertex[v];
-  }
 };
 
 // A read-only view of a table's arrays, held elsewhere (a FaceTable, or the record a reader
@@ -112,7 +121,7 @@ struct ArrayView {
 };
 
 // FaceTable's fields, as views: the same names and meanings.
-struct FaceTableView {
+struct FaceTableView : TableCounts<FaceTableView> {
   ArrayView<Vec3d> points;
   ArrayView<std::uint32_t> face_start, corner_vertex, corner_across, file_vertex;
   double extent = 1;
@@ -127,14 +136,6 @@ struct FaceTableView {
         file_vertex(t.file_vertex),
         extent(t.extent),
         file_vertices(t.file_vertices) {}
-  std::size_t face_count() const { return face_start.empty() ? 0 : face_start.size() - 1; }
-  std::size_t vertex_count() const { return points.size(); }
-  std::size_t file_vertex_count() const {
-    return file_vertex.empty() ? points.size() : file_vertices;
-  }
-  std::uint32_t file_vertex_of(std::uint32_t v) const {
-    return file_vertex.empty() ? v : file_vertex[v];
-  }
 };
 
 // The table of a bare mesh: every vertex is taken for a vertex of its own (no copies).
