@@ -80,6 +80,10 @@ class Vtp {
         if (!a) fail(pc.at, "the piece has " + std::to_string(pc.points) + " points but no Points array");
         if (attr(*a, "NumberOfComponents") != "3")
           fail(a->at, "the Points array must have NumberOfComponents=\"3\"");
+        // VTK's reader drops points that are not numbers, and the mesh looked empty.
+        const std::string type = attr(*a, "type");
+        if (type == "String" || type == "Bit")
+          fail(a->at, "the Points array is of type '" + type + "': points must be numbers");
         values += need(*a, pc.points, "Points");
       }
       static const char* kCells[4] = {"Verts", "Lines", "Strips", "Polys"};

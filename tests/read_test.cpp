@@ -1052,6 +1052,10 @@ const BadCase kBad[] = {
     {"VtpFieldDataArrayWithoutType", "bad_vtp_fielddata_no_type.vtp", "line 4", "has no type"},
     {"VtpFieldDataArrayOfUnknownType", "bad_vtp_fielddata_unknown_type.vtp", "line 4",
      "is not one of VTK's XML data types"},
+    // Points of type String: VTK's reader dropped them and the file read as "no points: the
+    // mesh is empty" (a hunt).
+    {"VtpPointsOfStrings", "bad_vtp_string_points.vtp", "line 4",
+     "the Points array is of type 'String': points must be numbers"},
     {"VtkMetadataComponentNamesShort", "bad_vtk_metadata_component_names_short.vtk", "line 14",
      "METADATA COMPONENT_NAMES: the file ends after 1 of the array's 3 component names"},
 };
