@@ -136,6 +136,8 @@ struct FaceTableView : TableCounts<FaceTableView> {
         file_vertex(t.file_vertex),
         extent(t.extent),
         file_vertices(t.file_vertices) {}
+  // Not of a temporary: the view would outlive its arrays (`FaceTableView v = face_table(m);`).
+  FaceTableView(FaceTable&&) = delete;
 };
 
 // The table of a bare mesh: every vertex is taken for a vertex of its own (no copies).

@@ -123,7 +123,8 @@ class Vtp {
       const std::string what = attr(a, "Name").empty() ? a.section : a.section + " " + attr(a, "Name");
       const std::uint64_t tuples = number(it->second, a.at, what + " NumberOfTuples");
       if (tuples > std::uint64_t(std::numeric_limits<int>::max()))
-        fail(a.at, what + ": NumberOfTuples " + it->second + " is beyond what VTK reads (an int)");
+        fail(a.at, what + ": NumberOfTuples " + it->second + " is more than the " +
+                       std::to_string(std::numeric_limits<int>::max()) + " VTK's reader takes");
       values += need(a, tuples, what);
     }
     check_memory(path_, values, points, faces, elements_);

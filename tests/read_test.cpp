@@ -1628,7 +1628,8 @@ TEST(FaceRules, copiesForRepeatedFansAndABowtieAreTheSame) {
                     " would make a complex (non-manifold or flipped) edge or vertex: kept with its "
                     "own copy of vertex " + c.copied[i]);
     meshlit::Normals<double> n;
-    meshlit::compute_normals(meshlit::face_table(m), meshlit::NormalOptions{}, n);
+    const meshlit::FaceTable table = meshlit::face_table(m);
+    meshlit::compute_normals(table, meshlit::NormalOptions{}, n);
     for (std::size_t v = m.file_vertex_count; v < m.mesh.n_vertices(); ++v)
       EXPECT_EQ(n.vertex[v], n.vertex[m.file_vertex[v]]) << "copy " << v;
   }
@@ -1959,7 +1960,7 @@ TEST(HostileVtp, fieldDataArrayLongerThanItsBytesIsRefused) {
       {"billionTuples", fielddata_vtp("1000000000", "ascii", "1", ""),
        "FieldData F: 1000000000 values are needed but the array holds 1"},
       {"tuplesBeyondInt", fielddata_vtp("3000000000", "ascii", "1", ""),
-       "FieldData F: NumberOfTuples 3000000000 is beyond what VTK reads (an int)"},
+       "FieldData F: NumberOfTuples 3000000000 is more than the 2147483647 VTK's reader takes"},
       {"tuplesNotANumber", fielddata_vtp("1e9", "ascii", "1", ""),
        "FieldData F NumberOfTuples '1e9' is not a whole number"},
   };
