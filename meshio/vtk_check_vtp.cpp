@@ -118,9 +118,12 @@ class Vtp {
     // VTK sizes a FieldData array by its NumberOfTuples, which must be backed like the rest.
     for (const XmlArray& a : arrays_) {
       if (a.piece != std::string::npos && sized_by_piece(a.section)) continue;
+      const std::string what = attr(a, "Name").empty() ? a.section : a.section + " " + attr(a, "Name");
+      // VTK makes the array from its type even where it reads none of its values: with no
+      // type, or one it does not know, it crashed (a fuzz run).
+      check_type(a, what);
       const auto it = a.attr.find("NumberOfTuples");
       if (it == a.attr.end()) continue;  // VTK reads none of its values
-      const std::string what = attr(a, "Name").empty() ? a.section : a.section + " " + attr(a, "Name");
       const std::uint64_t tuples = number(it->second, a.at, what + " NumberOfTuples");
       if (tuples > std::uint64_t(std::numeric_limits<int>::max()))
         fail(a.at, what + ": NumberOfTuples " + it->second + " is more than the " +
@@ -546,16 +549,21 @@ class Vtp {
     }
   }
 
-  // The array must hold `tuples` tuples; returns the number of values VTK will hold.
-  u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what) const {
+  // A type VTK's XML reader does not know: for a FieldData array it read past the data and
+  // crashed (no type at all is what its writer gives a vtkVariantArray).
+  void check_type(const XmlArray& a, const std::string& what) const {
     const std::string type = attr(a, "type");
-    // A type VTK's XML reader does not know: for a FieldData array it read past the data and
-    // crashed (no type at all is what its writer gives a vtkVariantArray). Strings take at
-    // least their terminating byte each (in ASCII, a word: the character codes are written
-    // as numbers), bits an eighth.
     if (type.empty()) fail(a.at, what + " has no type");
     if (word_size(type) == 0 && type != "String" && type != "Bit" && type != "IdType")
       fail(a.at, what + ": type '" + type + "' is not one of VTK's XML data types");
+  }
+
+  // The array must hold `tuples` tuples; returns the number of values VTK will hold.
+  u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what) const {
+    const std::string type = attr(a, "type");
+    check_type(a, what);
+    // Strings take at least their terminating byte each (in ASCII, a word: the character codes
+    // are written as numbers), bits an eighth.
     const unsigned ws = std::max(word_size(type), 1u);
     const bool bits = type == "Bit";
     const std::string nc_text = attr(a, "NumberOfComponents");

@@ -1050,6 +1050,10 @@ const BadCase kBad[] = {
     // A FieldData array of no type, or of one VTK's XML reader does not know, crashed VTK
     // (a review; no type is what VTK's writer gives a vtkVariantArray).
     {"VtpFieldDataArrayWithoutType", "bad_vtp_fielddata_no_type.vtp", "line 4", "has no type"},
+    // The same without NumberOfTuples: VTK still makes the array, from no type, and crashed
+    // (segfault in vtkXMLReader::ReadXMLInformation; the closing fuzz run of a stop).
+    {"VtpFieldDataArrayWithoutTypeOrTuples", "bad_vtp_fielddata_no_type_no_tuples.vtp", "line 4",
+     "FieldData var has no type"},
     {"VtpFieldDataArrayOfUnknownType", "bad_vtp_fielddata_unknown_type.vtp", "line 4",
      "is not one of VTK's XML data types"},
     // Points of type String: VTK's reader dropped them and the file read as "no points: the
