@@ -487,17 +487,15 @@ class Legacy {
           fail(at, std::string("a second ") + kind + " section (VTK would keep only the last; the first is at line " +
                        std::to_string(line_of(first->second)) + ")");
         cell_list(w);
-      } else if (starts(kw, "cell_data")) {
-        const long long n = count("the cell data count");
-        if (n != cells_) fail(word_at_, "CELL_DATA " + std::to_string(n) + " but the file has " +
-                                            std::to_string(cells_) + " cells");
-        attributes(false);
-        return;
-      } else if (starts(kw, "point_data")) {
-        const long long n = count("the point data count");
-        if (n != points_) fail(word_at_, "POINT_DATA " + std::to_string(n) + " but the file has " +
-                                             std::to_string(points_) + " points");
-        attributes(true);
+      } else if (starts(kw, "cell_data") || starts(kw, "point_data")) {
+        const bool points = starts(kw, "point_data");
+        const long long n = count(points ? "the point data count" : "the cell data count");
+        const long long have = points ? points_ : cells_;
+        if (n != have)
+          fail(word_at_, std::string(points ? "POINT_DATA " : "CELL_DATA ") + std::to_string(n) +
+                             " but the file has " + std::to_string(have) +
+                             (points ? " points" : " cells"));
+        attributes(points);
         return;
       } else {
         fail(at, "unknown keyword '" + w + "'");
