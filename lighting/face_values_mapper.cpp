@@ -2,16 +2,20 @@
 
 #include <algorithm>
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLBufferObject.h>
 #include <vtkOpenGLHelper.h>
+#include <vtkOpenGLIndexBufferObject.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
+#include <vtkTypeInt32Array.h>
 
 namespace meshlit {
 
@@ -78,6 +82,56 @@ void FaceValuesMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act) {
   buffer_->Upload(values->GetPointer(0), std::size_t(values->GetNumberOfValues()),
                   vtkOpenGLBufferObject::TextureBuffer);
   texture_->CreateTextureBuffer(unsigned(values->GetNumberOfValues() / 4), 4, VTK_FLOAT, buffer_);
+}
+
+bool connectivity_is_triangle_list(vtkCellArray* polys) {
+  if (!polys || polys->IsStorage64Bit()) return false;
+  vtkTypeInt32Array* offsets = polys->GetOffsetsArray32();
+  const vtkIdType cells = polys->GetNumberOfCells();
+  if (polys->GetNumberOfConnectivityIds() != 3 * cells) return false;
+  const std::int32_t* off = offsets->GetPointer(0);
+  for (vtkIdType c = 0; c <= cells; ++c)
+    if (off[c] != 3 * c) return false;
+  return true;
+}
+
+// VTK's build walks the cells into a fresh vector that grows by doubling (about 28 MB written
+// at 1M faces, all of it page faults, for a 12 MB buffer) and leaves out each triangle two of
+// whose corners lie at one point. Leaving one out renumbers gl_PrimitiveID for every triangle
+// after it, and flat shading reads each triangle's values by that ID: a face after a sliver
+// was lit with its neighbour's normal. Here every triangle is kept; one of zero area covers no
+// pixel, so nothing else in the image changes.
+void FaceValuesMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly) {
+  vtkProperty* prop = act->GetProperty();
+  vtkCellArray* polys = poly->GetPolys();
+  const bool plain = prop->GetRepresentation() == VTK_SURFACE && !prop->GetEdgeVisibility() &&
+                     !prop->GetVertexVisibility() && poly->GetNumberOfVerts() == 0 &&
+                     poly->GetNumberOfLines() == 0 && poly->GetNumberOfStrips() == 0 &&
+                     connectivity_is_triangle_list(polys);
+  if (!plain) {
+    vtkOpenGLPolyDataMapper::BuildIBO(ren, act, poly);
+    return;
+  }
+  // Rebuilt when the cells change; never taken for VTK's own build's state, or it for this one.
+  TempState.Clear();
+  TempState.Append(polys->GetNumberOfCells() ? polys->GetMTime() : 0, "prim2 mtime");
+  TempState.Append(polys, "meshlit's triangle list");
+  if (!(IBOBuildState != TempState)) return;
+  IBOBuildState = TempState;
+  EdgeValues.clear();
+  Primitives[PrimitivePoints].IBO->IndexCount = 0;
+  Primitives[PrimitiveLines].IBO->IndexCount = 0;
+  Primitives[PrimitiveTriStrips].IBO->IndexCount = 0;
+  vtkOpenGLIndexBufferObject* tris = Primitives[PrimitiveTris].IBO;
+  const std::size_t n = std::size_t(polys->GetNumberOfConnectivityIds());
+  if (n == 0) {
+    tris->IndexCount = 0;
+    return;
+  }
+  static_assert(sizeof(std::int32_t) == sizeof(unsigned int));
+  tris->Upload(reinterpret_cast<const unsigned int*>(polys->GetConnectivityArray32()->GetPointer(0)),
+               n, vtkOpenGLBufferObject::ElementArrayBuffer);
+  tris->IndexCount = n;
 }
 
 void FaceValuesMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act) {

@@ -10,11 +10,16 @@
 
 #include "meshio/normals.hpp"
 
+class vtkCellArray;
 class vtkFloatArray;
 class vtkOpenGLBufferObject;
 class vtkTextureObject;
 
 namespace meshlit {
+
+// True when `polys` holds triangles only, in 32-bit storage: their connectivity is then the
+// index buffer as it is (FaceValuesMapper::BuildIBO).
+bool connectivity_is_triangle_list(vtkCellArray* polys);
 
 // The input's cell data array (floats, 8 per drawn triangle, two RGBA texels) that becomes
 // the texture buffer `meshlitFaceValues` (lighting/glsl/face_values.glsl says what it holds).
@@ -40,6 +45,9 @@ class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
   FaceValuesMapper();
   ~FaceValuesMapper() override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  // For a surface of triangles (what SceneView::set_mesh makes), the index buffer is the
+  // cells' connectivity uploaded as it is, every triangle kept; anything else is VTK's build.
+  void BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly) override;
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren,

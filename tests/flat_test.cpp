@@ -92,9 +92,20 @@ struct Result {
   bool back = false;  // the side the prediction lit
 };
 
-Result render_hexagon(const Scene& s) {
+// `sliver_first`: a triangle of zero area, two of its corners at one point (three vertices of
+// their own, beside the hexagon), comes before the hexagon in the face list. It covers no
+// pixel, and must not move the hexagon's values to another triangle.
+Result render_hexagon(const Scene& s, bool sliver_first = false) {
   const std::vector<std::array<double, 3>> corners = hexagon();
-  const LoadedMesh mesh = mesh_from_polygons(corners, {{0, 1, 2, 3, 4, 5}}, "hexagon");
+  std::vector<std::array<double, 3>> mesh_points = corners;
+  std::vector<std::vector<int>> faces = {{0, 1, 2, 3, 4, 5}};
+  if (sliver_first) {
+    mesh_points.push_back({0.2, 0.1, 0.0});
+    mesh_points.push_back({0.2, 0.1, 0.0});
+    mesh_points.push_back({0.5, -0.2, 0.1});
+    faces.insert(faces.begin(), {6, 7, 8});
+  }
+  const LoadedMesh mesh = mesh_from_polygons(mesh_points, faces, "hexagon");
   const test::Rendered r = test::render_offscreen(mesh, s);
 
   glm::dvec3 centroid(0);
@@ -104,6 +115,7 @@ Result render_hexagon(const Scene& s) {
     points.push_back({c[0], c[1], c[2]});
   }
   const glm::dmat4 model = contract::model(s.transform);
+  if (sliver_first) points.push_back({0.5, -0.2, 0.1});  // the bounds the camera frames
   const glm::dmat4 view = contract::view(contract::camera(s, points));
   const glm::dmat4 mv = view * model;
   const glm::dvec3 p = glm::dvec3(mv * glm::dvec4(centroid, 1));
@@ -150,6 +162,13 @@ TEST(FlatPolygon, fanGetsOneColourLitAtTheCentroidWithNewellsNormal) {
   const Result r = render_hexagon(scene_of(""));
   EXPECT_FALSE(r.back);
   expect_one_colour(r);
+}
+
+// VTK's own index buffer leaves out a triangle two of whose corners lie at one point, which
+// renumbered gl_PrimitiveID after it: the hexagon's first fan triangle took the sliver's
+// values (a face after a sliver in a real mesh was lit with its neighbour's normal).
+TEST(FlatPolygon, aSliverBeforeItMovesNoValuesToAnotherTriangle) {
+  expect_one_colour(render_hexagon(scene_of(""), true));
 }
 
 TEST(FlatPolygon, crossNormalIsTheFirstTrianglesForTheWholeFan) {
