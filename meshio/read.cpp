@@ -195,6 +195,31 @@ LoadedMesh read_vtk_file(const std::string& path, const std::string& ext) {
 }  // namespace
 
 namespace {
+// `release`, when given, is `bytes` itself, which the caller no longer needs: it is let go
+// between the parse and the join, so that the join's scratch reuses its pages (a 1M-face
+// PLY's 25 MB) instead of faulting in fresh ones. Nothing the parse made points into it.
+LoadedMesh read_our_format(const std::string& bytes, std::string* release,
+                           const std::string& format, const std::string& name) {
+  LoadedMesh out;
+  out.path = name;
+  out.format = format;
+  MeshBuilder b(out, name);
+  OmerrCapture quiet;
+  if (format == "obj")
+    detail::read_obj(bytes, b);
+  else if (format == "off")
+    detail::read_off(bytes, b);
+  else if (format == "stl")
+    detail::read_stl(bytes, b);
+  else if (format == "ply")
+    detail::read_ply(bytes, b, out);
+  else
+    throw InputError(name, "", "read_mesh_bytes reads obj, off, ply, stl; not '" + format + "'");
+  if (release) std::string().swap(*release);
+  b.finish();
+  return out;
+}
+
 LoadedMesh read_mesh_file_unguarded(const std::string& path) {
   const std::string ext = lowercase_extension(path);
   if (ext == "om") return read_om_file(path);
@@ -204,7 +229,10 @@ LoadedMesh read_mesh_file_unguarded(const std::string& path) {
         path, "",
         (ext.empty() ? std::string("no file extension") : "unknown mesh format '." + ext + "'") +
             " (expected one of " + mesh_extensions() + ")");
-  if (ours) return read_mesh_bytes(read_file_bytes(path), ext, path);
+  if (ours) {
+    std::string bytes = read_file_bytes(path);
+    return read_our_format(bytes, &bytes, ext, path);  // a prvalue: built in the caller's place
+  }
   return read_vtk_file(path, ext);
 }
 }  // namespace
@@ -221,23 +249,7 @@ LoadedMesh read_mesh_file(const std::string& path) {
 
 LoadedMesh read_mesh_bytes(const std::string& bytes, const std::string& format,
                            const std::string& name) {
-  LoadedMesh out;
-  out.path = name;
-  out.format = format;
-  MeshBuilder b(out, name);
-  OmerrCapture quiet;
-  if (format == "obj")
-    detail::read_obj(bytes, b);
-  else if (format == "off")
-    detail::read_off(bytes, b);
-  else if (format == "stl")
-    detail::read_stl(bytes, b);
-  else if (format == "ply")
-    detail::read_ply(bytes, b, out);
-  else
-    throw InputError(name, "", "read_mesh_bytes reads obj, off, ply, stl; not '" + format + "'");
-  b.finish();
-  return out;
+  return read_our_format(bytes, nullptr, format, name);
 }
 
 }  // namespace meshlit
