@@ -8,6 +8,7 @@
 // vtkPolyDataMapper with VTK's own lighting, OSMesa through the same glue, and
 // vtkWindowToImageFilter + vtkPNGWriter, as VTK's users write it.
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <spawn.h>
@@ -20,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -90,6 +92,21 @@ Run run(const std::vector<std::string>& args) {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error(args[0] + " failed on " + args[1]);
   return r;
+}
+
+// A child's max RSS as wait4 reports it is never below the spawning process's own peak: the
+// child of posix_spawn shares this process's memory until its exec, and exec folds the
+// high-water mark of the memory it leaves into the child's. With the 1M mesh it had written
+// still held, this bench's peak (299 MiB) hid both sides' figures. So the mesh is dropped
+// before the runs, its pages handed back and this process's high-water mark reset to its
+// resident size (Linux's clear_refs "5"), which is returned: the least a child's figure reads.
+double reset_peak_memory() {
+  malloc_trim(0);
+  std::ofstream("/proc/self/clear_refs") << "5";
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
+  return 0;
 }
 
 double median(std::vector<double> v) {
@@ -244,10 +261,17 @@ int bench_pipeline(const BenchOptions& o) {
       o.runs, "faces", "meshlit ms", "stock ms", "ratio", "meshlit MiB", "stock MiB", "ratio");
   for (std::size_t faces : {std::size_t(20000), o.faces}) {
     const int res = resolution_for_faces(Surface::torus, faces);
-    const LoadedMesh mesh = as_loaded(make_surface({Surface::torus, res, false, 1}).mesh, "torus");
-    const std::string tag = std::to_string(mesh.mesh.n_faces() / 1000) + "k";
-    const std::string ply = dir + "/meshlit-bench-pipeline-" + tag + ".ply";
-    write_mesh_file(ply, mesh, face_table(mesh.mesh), nullptr);  // binary, no normals
+    std::size_t face_count = 0;
+    std::string tag, ply;
+    {
+      const LoadedMesh mesh =
+          as_loaded(make_surface({Surface::torus, res, false, 1}).mesh, "torus");
+      face_count = mesh.mesh.n_faces();
+      tag = std::to_string(face_count / 1000) + "k";
+      ply = dir + "/meshlit-bench-pipeline-" + tag + ".ply";
+      write_mesh_file(ply, mesh, face_table(mesh.mesh), nullptr);  // binary, no normals
+    }
+    const double own_mib = reset_peak_memory();
     const std::vector<std::string> ours = {shot, ply, "--size", "800x600", "-o",
                                            dir + "/meshlit-bench-pipeline-meshlit.png"};
     const std::vector<std::string> stock = {self.string(), "stock-shot", ply,
@@ -263,8 +287,9 @@ int bench_pipeline(const BenchOptions& o) {
       srss.push_back(b.max_rss_mib);
     }
     const double mo = median(ow), ms = median(sw), ro = median(orss), rs = median(srss);
-    std::printf("%-8s %12.1f %12.1f %7.2f %12.1f %12.1f %7.2f\n", tag.c_str(), mo, ms, mo / ms,
-                ro, rs, ro / rs);
+    std::printf("%-8s %12.1f %12.1f %7.2f %12.1f %12.1f %7.2f   (this bench's own peak at the "
+                "spawns: %.1f MiB)\n",
+                tag.c_str(), mo, ms, mo / ms, ro, rs, ro / rs, own_mib);
     std::vector<std::string> ours_stats = ours, stock_stats = stock;
     ours_stats.push_back("--stats");
     stock_stats.push_back("--stats");
@@ -273,7 +298,7 @@ int bench_pipeline(const BenchOptions& o) {
     floors(ply, dir + "/meshlit-bench-pipeline-meshlit.png", o.runs);
     if (o.json)
       std::printf("%s\n", nlohmann::json{{"bench", "pipeline"},
-                                         {"faces", mesh.mesh.n_faces()},
+                                         {"faces", face_count},
                                          {"meshlit_ms", mo},
                                          {"stock_ms", ms},
                                          {"meshlit_max_rss_mib", ro},
