@@ -17,7 +17,7 @@ vtk_module_autoinit(TARGETS meshlit-bench MODULES VTK::RenderingOpenGL2)
 
 # meshlit-shot renders through OSMesa: libOSMesa comes before VTK on the link line, and the
 # executable exports the GLX/GLEW entry points of offscreen_osmesa.cpp (ENABLE_EXPORTS).
-add_executable(meshlit-shot meshlit_shot.cpp shot_item.cpp shot_batch.cpp offscreen_osmesa.cpp)
+add_executable(meshlit-shot meshlit_shot.cpp shot_item.cpp shot_batch.cpp pages.cpp offscreen_osmesa.cpp)
 set_target_properties(meshlit-shot PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(meshlit-shot PRIVATE OSMesa meshlit::lighting meshlit::meshio CLI11::CLI11
   nlohmann_json::nlohmann_json VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage

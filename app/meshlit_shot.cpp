@@ -1,11 +1,11 @@
 // meshlit-shot: render a mesh under a scene offscreen (OSMesa, no X server) to a PNG; or a
 // list of them (--batch) in one process, or spread over processes (--jobs, --shard).
 
-#include <malloc.h>
-
-#include <climits>
+#include <cstddef>
 #include <cstdio>
+#include <cstdlib>
 
+#include "app/pages.hpp"
 #include "app/shot_batch.hpp"
 #include "app/shot_item.hpp"
 #include "app/tool_main.hpp"
@@ -14,14 +14,11 @@
 using namespace meshlit;
 
 int main(int argc, char** argv) {
-  // Memory freed is kept for the next allocation rather than handed back to the kernel: a
-  // shot's arrays come and go in stages (the file's bytes, the build's scratch, VTK's arrays,
-  // the buffers), and each fresh page costs a fault and a clear. With glibc's defaults every
-  // block from about 128 KiB up to 32 MiB is its own mapping, unmapped when freed, so each stage
-  // faulted in pages the last had just given back (85k faults at 1M faces; 59k with this).
-  // Peak memory stays the same: docs/performance.md, "Pages".
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
-  mallopt(M_TRIM_THRESHOLD, INT_MAX);
+  // A shot's memory is mostly touched once, and its page faults were the largest single cost
+  // of a 1M-face run: freed memory is kept for reuse, and the heap it comes from is given
+  // transparent huge pages (app/pages.hpp; docs/performance.md, "Pages"). 1 GiB of address
+  // space covers a shot of about 4M faces; a bigger one goes on in ordinary pages.
+  reserve_huge_page_heap(std::size_t(1) << 30, std::getenv("MESHLIT_HUGE_PAGES"));
   CLI::App app{
       "Renders MESH under a scene (docs/scene-format.md) offscreen to a PNG or JPEG, with the\n"
       "lighting in meshlit's own shaders. Flags override the scene. With no scene, the\n"

@@ -15,6 +15,11 @@ add_executable(out_of_memory_tests out_of_memory_test.cpp)
 target_link_libraries(out_of_memory_tests PRIVATE meshlit::meshio GTest::gtest_main meshlit_warnings)
 target_compile_definitions(out_of_memory_tests PRIVATE MESHLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(out_of_memory_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# Where meshlit-shot's memory comes from (app/pages.hpp): one case a process, as it changes malloc.
+add_executable(pages_tests pages_test.cpp ${PROJECT_SOURCE_DIR}/app/pages.cpp)
+target_link_libraries(pages_tests PRIVATE GTest::gtest_main meshlit_warnings)
+target_include_directories(pages_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(pages_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Inspection measures and --orient (docs/inspection.md).
 target_sources(meshio_tests PRIVATE inspect_test.cpp)
 

@@ -1,0 +1,40 @@
+// How a one-shot render process takes memory from glibc's malloc (docs/performance.md,
+// "Pages"). Most of a shot's memory is touched once: the file's bytes, the connectivity's
+// scratch, VTK's arrays, the driver's buffers and framebuffers. Each fresh 4 KiB page costs a
+// trap, an allocation and a clear in the kernel, and at 1M faces those faults were the largest
+// single cost of the process. These calls change only where memory comes from, never what is
+// computed: the images are the same bytes with or without them.
+#pragma once
+
+#include <cstddef>
+
+namespace meshlit {
+
+// Freed memory stays in the process for the next allocation (glibc's mmap threshold at its
+// largest, trimming off), so a stage reuses the pages the stage before it gave back.
+void keep_freed_memory();
+
+// What reserve_huge_page_heap did.
+enum class HugePageHeap {
+  reserved,   // `bytes` of heap, marked MADV_HUGEPAGE, are free for the next allocations
+  turned_off, // `setting` was "0": nothing changed
+  refused,    // the heap could not grow by `bytes`, or the kernel has no transparent huge
+              // pages (madvise said EINVAL): nothing changed beyond keep_freed_memory's
+};
+
+// Grows the main heap by `bytes` at once (virtual address space only: no page is touched),
+// marks it for transparent huge pages, and frees it back into malloc, with malloc's own
+// mappings turned off, so that every later allocation of the calling thread, big or small,
+// comes from that range and faults in 2 MiB at a time where the kernel has them to give.
+// Calls keep_freed_memory first. `setting` is the value of MESHLIT_HUGE_PAGES (nullptr when
+// unset): "0" turns this off; anything else, or unset, leaves it on.
+//
+// Resident memory grows by at most about one 2 MiB page per region in use. What it can cost:
+// with the kernel's default `defrag=madvise`, a fault in this range may compact memory to make
+// a huge page when none is free, which on a machine whose memory is fragmented can take longer
+// than the 4 KiB faults it replaces; MESHLIT_HUGE_PAGES=0 is the way out.
+// Memory beyond `bytes` comes from ordinary pages. For one process at its start, before the
+// large allocations; not for a long-lived program (the heap is never given back).
+HugePageHeap reserve_huge_page_heap(std::size_t bytes, const char* setting);
+
+}  // namespace meshlit
