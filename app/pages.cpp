@@ -18,7 +18,7 @@ void keep_freed_memory() {
 HugePageHeap reserve_huge_page_heap(std::size_t bytes, const char* setting) {
   keep_freed_memory();
   if (setting && std::strcmp(setting, "0") == 0) return HugePageHeap::turned_off;
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(MESHLIT_ASAN)
   // AddressSanitizer's malloc is not glibc's: the block would be a mapping of its own, and
   // freeing it would poison its shadow (bytes / 8) for nothing.
   (void)bytes;

@@ -8,6 +8,15 @@
 
 #include <cstddef>
 
+// AddressSanitizer's malloc is not glibc's: under it reserve_huge_page_heap reserves nothing.
+#if defined(__SANITIZE_ADDRESS__)
+#define MESHLIT_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MESHLIT_ASAN 1
+#endif
+#endif
+
 namespace meshlit {
 
 // Freed memory stays in the process for the next allocation (glibc's mmap threshold at its
@@ -18,8 +27,9 @@ void keep_freed_memory();
 enum class HugePageHeap {
   reserved,   // `bytes` of heap, marked MADV_HUGEPAGE, are free for the next allocations
   turned_off, // `setting` was "0": nothing changed
-  refused,    // the heap could not grow by `bytes`, or the kernel has no transparent huge
-              // pages (madvise said EINVAL): nothing changed beyond keep_freed_memory's
+  refused,    // the heap could not grow by `bytes`, the kernel has no transparent huge pages
+              // (madvise said EINVAL), or the build is under AddressSanitizer: nothing
+              // changed beyond keep_freed_memory's
 };
 
 // Grows the main heap by `bytes` at once (virtual address space only: no page is touched),

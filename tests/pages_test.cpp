@@ -6,10 +6,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "app/pages.hpp"
+
+// Under AddressSanitizer reserve_huge_page_heap reserves nothing (its malloc is not glibc's).
+#if defined(MESHLIT_ASAN)
+TEST(HugePageHeap, underAddressSanitizerNothingIsReserved) {
+  EXPECT_EQ(meshlit::reserve_huge_page_heap(std::size_t(64) << 20, nullptr), meshlit::HugePageHeap::refused);
+}
+#else
 
 namespace {
 
@@ -66,7 +72,6 @@ void touch(char* block, std::size_t bytes) {
 
 }  // namespace
 
-#if !defined(__SANITIZE_ADDRESS__)
 
 TEST(HugePageHeap, smallAndLargeBlocksAfterItComeFromTheMarkedRange) {
   ASSERT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr), meshlit::HugePageHeap::reserved);
