@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
       "summary ends it. --jobs N runs N worker processes; --shard K/N renders items K, K+N,\n"
       "... with the whole list's names (for GNU parallel or a Slurm array: docs/performance.md).\n"
       "Exit codes: 0 ok, 2 usage, 3 bad input (mesh or scene; under --batch, a bad LIST or any\n"
-      "item failed), 4 rendering failed, 1 an output that cannot be written (or anything else).",
+      "item failed), 4 rendering failed, 1 an output that cannot be written (or anything else).\n"
+      "MESHLIT_HUGE_PAGES=0 in the environment takes the process's memory in ordinary pages\n"
+      "instead of transparent huge pages (docs/performance.md, \"Pages\").",
       "meshlit-shot"};
   ShotOptions o;
   std::string mesh_path, out, batch, shard_text;
