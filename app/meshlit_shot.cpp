@@ -16,9 +16,11 @@ using namespace meshlit;
 int main(int argc, char** argv) {
   // A shot's memory is mostly touched once, and its page faults were the largest single cost
   // of a 1M-face run: freed memory is kept for reuse, and the heap it comes from is given
-  // transparent huge pages (app/pages.hpp; docs/performance.md, "Pages"). 1 GiB of address
-  // space covers a shot of about 4M faces; a bigger one goes on in ordinary pages.
-  reserve_huge_page_heap(std::size_t(1) << 30, std::getenv("MESHLIT_HUGE_PAGES"));
+  // transparent huge pages where the kernel has 512 MiB of them free (app/pages.hpp;
+  // docs/performance.md, "Pages"). 1 GiB of address space covers a shot of about 4M faces; a
+  // bigger one goes on in ordinary pages.
+  const HugePageHeap heap = reserve_huge_page_heap(
+      std::size_t(1) << 30, std::getenv("MESHLIT_HUGE_PAGES"), std::size_t(512) << 20);
   CLI::App app{
       "Renders MESH under a scene (docs/scene-format.md) offscreen to a PNG or JPEG, with the\n"
       "lighting in meshlit's own shaders. Flags override the scene. With no scene, the\n"
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
       "instead of transparent huge pages (docs/performance.md, \"Pages\").",
       "meshlit-shot"};
   ShotOptions o;
+  o.huge_pages = name(heap);
   std::string mesh_path, out, batch, shard_text;
   int jobs = 1, report_fd = -1;
   auto* mesh_option = app.add_option("MESH", mesh_path, "mesh file (wins over the scene's \"mesh\")");
@@ -117,7 +120,9 @@ int main(int argc, char** argv) {
       "assembled, uniforms), shader_ms (the "
       "first frame less a steady one: building the program), first_frame_ms, frame_ms (mean of "
       "5 more frames), png_ms, total_ms, image_estimate_mib (the memory the image is expected "
-      "to need) and program_builds (shader programs built for it: 0 when a batch reused one); "
+      "to need), program_builds (shader programs built for it: 0 when a batch reused one) and "
+      "huge_pages (reserved, turned_off, too_few_free or refused: docs/performance.md, "
+      "\"Pages\"); "
       "under --batch, a line per item");
   return tool_main(app, argc, argv, [&] {
     if (const std::string bad = o.check(); !bad.empty()) {

@@ -273,6 +273,7 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
                     {"image_estimate_mib",
                      image_memory_bytes(scene.width, scene.height, o.samples) / (1 << 20)},
                     {"program_builds", view.stats().program_builds - builds_before},
+                    {"huge_pages", o.huge_pages},
                     {"total_ms", ms_since(start)}}
                     .dump()
                     .c_str());

@@ -31,6 +31,8 @@ struct ShotOptions {
   // --mtl: an OBJ's material library under the scene's material. Off by default: the scene
   // format's material defaults are OpenGL's, whatever the mesh file names.
   bool mtl = false;
+  // What reserve_huge_page_heap did at the process's start (app/pages.hpp), for --stats.
+  const char* huge_pages = "";
 
   // Parsed by check():
   int width = 0, height = 0;  // 0: the scene's

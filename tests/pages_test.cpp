@@ -1,5 +1,7 @@
 // Where a shot's memory comes from (app/pages.hpp). Each case runs in a process of its own
 // (ctest runs one case a process), as reserve_huge_page_heap changes malloc for the process.
+// The cases that reserve ask for no free huge pages (min_free_bytes 0), so that they do not
+// depend on the state of the machine's memory; too_few_free has its own case.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -10,10 +12,29 @@
 
 #include "app/pages.hpp"
 
+// Two zones as /proc/buddyinfo lists them (4 KiB pages, blocks of 2^0 to 2^10 pages): the
+// blocks of 2 MiB and up are DMA's 1 x 2 + 3 x 4 and Normal's 85 x 2 + 152 x 4 MiB.
+TEST(FreeHugeBlocks, countsTheBlocksOfTwoMiBAndUp) {
+  const std::string buddyinfo =
+      "Node 0, zone      DMA      0      0      0      0      0      0      0      0      1      1      3 \n"
+      "Node 0, zone   Normal   4618   4806   3312   2206   2179   1327   1162    535    201     85    152 \n";
+  constexpr std::size_t M = std::size_t(1) << 20;
+  EXPECT_EQ(meshlit::free_bytes_in_huge_blocks(buddyinfo, 4096, 2 * M), (2 + 12 + 170 + 608) * M);
+  EXPECT_EQ(meshlit::free_bytes_in_huge_blocks(buddyinfo, 4096, 4 * M), (12 + 608) * M);
+}
+
+TEST(FreeHugeBlocks, textNotInTheFormCountsNothing) {
+  constexpr std::size_t M = std::size_t(1) << 20;
+  EXPECT_EQ(meshlit::free_bytes_in_huge_blocks("", 4096, 2 * M), 0u);
+  EXPECT_EQ(meshlit::free_bytes_in_huge_blocks("no such file\n", 4096, 2 * M), 0u);
+  EXPECT_EQ(meshlit::free_bytes_in_huge_blocks(
+                "Node 0, zone Normal 0 0 0 0 0 0 0 0 0 7 x 3\n", 4096, 2 * M), 0u);
+}
+
 // Under AddressSanitizer reserve_huge_page_heap reserves nothing (its malloc is not glibc's).
 #if defined(MESHLIT_ASAN)
 TEST(HugePageHeap, underAddressSanitizerNothingIsReserved) {
-  EXPECT_EQ(meshlit::reserve_huge_page_heap(std::size_t(64) << 20, nullptr), meshlit::HugePageHeap::refused);
+  EXPECT_EQ(meshlit::reserve_huge_page_heap(std::size_t(64) << 20, nullptr, 0), meshlit::HugePageHeap::refused);
 }
 #else
 
@@ -74,7 +95,7 @@ void touch(char* block, std::size_t bytes) {
 
 
 TEST(HugePageHeap, smallAndLargeBlocksAfterItComeFromTheMarkedRange) {
-  ASSERT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr), meshlit::HugePageHeap::reserved);
+  ASSERT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr, 0), meshlit::HugePageHeap::reserved);
   // 8 MiB is below glibc's mmap threshold, 48 MiB above it (OpenMesh's edges at 1M faces):
   // both must come from the heap that was marked, not from mappings of their own.
   void* below = std::malloc(8 * MiB);
@@ -88,12 +109,12 @@ TEST(HugePageHeap, smallAndLargeBlocksAfterItComeFromTheMarkedRange) {
 
 TEST(HugePageHeap, reservingTouchesNoPage) {
   const long before = resident_kib();
-  ASSERT_EQ(meshlit::reserve_huge_page_heap(512 * MiB, nullptr), meshlit::HugePageHeap::reserved);
+  ASSERT_EQ(meshlit::reserve_huge_page_heap(512 * MiB, nullptr, 0), meshlit::HugePageHeap::reserved);
   EXPECT_LT(resident_kib() - before, 8 * 1024) << "KiB resident before " << before;
 }
 
 TEST(HugePageHeap, freedBlocksAreReusedNotReturned) {
-  ASSERT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr), meshlit::HugePageHeap::reserved);
+  ASSERT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr, 0), meshlit::HugePageHeap::reserved);
   char* first = static_cast<char*>(std::malloc(40 * MiB));
   ASSERT_TRUE(first);
   touch(first, 40 * MiB);
@@ -108,7 +129,16 @@ TEST(HugePageHeap, freedBlocksAreReusedNotReturned) {
 }
 
 TEST(HugePageHeap, zeroTurnsItOff) {
-  EXPECT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, "0"), meshlit::HugePageHeap::turned_off);
+  EXPECT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, "0", 0), meshlit::HugePageHeap::turned_off);
+  void* block = std::malloc(8 * MiB);
+  ASSERT_TRUE(block);
+  EXPECT_FALSE(marked_huge(middle(block, 8 * MiB))) << mapping_of(middle(block, 8 * MiB)).flags;
+  std::free(block);
+}
+
+TEST(HugePageHeap, tooFewFreeHugeBlocksReserveNothing) {
+  EXPECT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr, SIZE_MAX),
+            meshlit::HugePageHeap::too_few_free);
   void* block = std::malloc(8 * MiB);
   ASSERT_TRUE(block);
   EXPECT_FALSE(marked_huge(middle(block, 8 * MiB))) << mapping_of(middle(block, 8 * MiB)).flags;
@@ -116,7 +146,7 @@ TEST(HugePageHeap, zeroTurnsItOff) {
 }
 
 TEST(HugePageHeap, anyOtherSettingLeavesItOn) {
-  EXPECT_EQ(meshlit::reserve_huge_page_heap(64 * MiB, "1"), meshlit::HugePageHeap::reserved);
+  EXPECT_EQ(meshlit::reserve_huge_page_heap(64 * MiB, "1", 0), meshlit::HugePageHeap::reserved);
 }
 
 #endif
