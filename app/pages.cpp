@@ -13,6 +13,10 @@
 
 namespace meshlit {
 
+namespace {
+constexpr std::size_t kHugePage = std::size_t(2) << 20;  // x86-64's transparent huge page
+}
+
 void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
@@ -37,8 +41,8 @@ std::size_t free_bytes_in_huge_blocks(const std::string& buddyinfo, std::size_t 
     const std::size_t zone = line.find("zone");
     if (line.rfind("Node", 0) != 0 || zone == std::string::npos) return 0;
     std::istringstream fields(line.substr(zone + 4));
-    std::string name;
-    fields >> name;
+    std::string zone_name;
+    fields >> zone_name;
     std::size_t block = page_bytes;
     for (unsigned long long count; fields >> count; block *= 2)
       if (block >= huge_bytes) total += std::size_t(count) * block;
@@ -64,7 +68,7 @@ HugePageHeap reserve_huge_page_heap(std::size_t bytes, const char* setting,
     text << file.rdbuf();
     const long page = sysconf(_SC_PAGESIZE);
     if (!file || page <= 0 ||
-        free_bytes_in_huge_blocks(text.str(), std::size_t(page), std::size_t(2) << 20) <
+        free_bytes_in_huge_blocks(text.str(), std::size_t(page), kHugePage) <
             min_free_bytes)
       return HugePageHeap::too_few_free;
   }
@@ -76,7 +80,7 @@ HugePageHeap reserve_huge_page_heap(std::size_t bytes, const char* setting,
     mallopt(M_MMAP_MAX, 65536);  // glibc's default
     return HugePageHeap::refused;
   }
-  const std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const std::uintptr_t huge = kHugePage;
   const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
   const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
   const bool marked =
