@@ -75,19 +75,16 @@ HugePageHeap reserve_huge_page_heap(std::size_t bytes, const char* setting,
   // With mmap off, a block of any size comes from the heap, so this one extends it by `bytes`
   // and, freed, becomes the heap's top, which trimming off keeps.
   mallopt(M_MMAP_MAX, 0);
-  void* block = std::malloc(bytes);
-  if (!block) {
-    mallopt(M_MMAP_MAX, 65536);  // glibc's default
-    return HugePageHeap::refused;
+  bool marked = false;
+  if (void* block = std::malloc(bytes)) {
+    const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(block), huge = kHugePage;
+    const std::uintptr_t begin = (at + huge - 1) & ~(huge - 1), end = (at + bytes) & ~(huge - 1);
+    marked = end > begin &&
+             madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
+    std::free(block);
   }
-  const std::uintptr_t huge = kHugePage;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
-  const bool marked =
-      end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
-  std::free(block);
   if (!marked) {
-    mallopt(M_MMAP_MAX, 65536);
+    mallopt(M_MMAP_MAX, 65536);  // glibc's default
     return HugePageHeap::refused;
   }
   return HugePageHeap::reserved;

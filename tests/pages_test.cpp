@@ -12,12 +12,17 @@
 
 #include "app/pages.hpp"
 
+using meshlit::HugePageHeap;
+using meshlit::reserve_huge_page_heap;
+
 // Two zones as /proc/buddyinfo lists them (4 KiB pages, blocks of 2^0 to 2^10 pages): the
 // blocks of 2 MiB and up are DMA's 1 x 2 + 3 x 4 and Normal's 85 x 2 + 152 x 4 MiB.
 TEST(FreeHugeBlocks, countsTheBlocksOfTwoMiBAndUp) {
   const std::string buddyinfo =
-      "Node 0, zone      DMA      0      0      0      0      0      0      0      0      1      1      3 \n"
-      "Node 0, zone   Normal   4618   4806   3312   2206   2179   1327   1162    535    201     85    152 \n";
+      "Node 0, zone      DMA      0      0      0      0      0      0"
+      "      0      0      1      1      3 \n"
+      "Node 0, zone   Normal   4618   4806   3312   2206   2179   1327"
+      "   1162    535    201     85    152 \n";
   constexpr std::size_t M = std::size_t(1) << 20;
   EXPECT_EQ(meshlit::free_bytes_in_huge_blocks(buddyinfo, 4096, 2 * M), (2 + 12 + 170 + 608) * M);
   EXPECT_EQ(meshlit::free_bytes_in_huge_blocks(buddyinfo, 4096, 4 * M), (12 + 608) * M);
@@ -34,7 +39,7 @@ TEST(FreeHugeBlocks, textNotInTheFormCountsNothing) {
 // Under AddressSanitizer reserve_huge_page_heap reserves nothing (its malloc is not glibc's).
 #if defined(MESHLIT_ASAN)
 TEST(HugePageHeap, underAddressSanitizerNothingIsReserved) {
-  EXPECT_EQ(meshlit::reserve_huge_page_heap(std::size_t(64) << 20, nullptr, 0), meshlit::HugePageHeap::refused);
+  EXPECT_EQ(reserve_huge_page_heap(std::size_t(64) << 20, nullptr, 0), HugePageHeap::refused);
 }
 #else
 
@@ -54,7 +59,9 @@ Mapping mapping_of(const void* p) {
   bool inside = false;
   for (std::string line; std::getline(smaps, line);) {
     unsigned long begin = 0, end = 0;
-    if (std::sscanf(line.c_str(), "%lx-%lx ", &begin, &end) == 2 && line.find(':') > line.find(' ')) {
+    const bool header = std::sscanf(line.c_str(), "%lx-%lx ", &begin, &end) == 2 &&
+                        line.find(':') > line.find(' ');
+    if (header) {
       if (inside) break;
       inside = address >= begin && address < end;
       m.found = m.found || inside;
@@ -95,7 +102,7 @@ void touch(char* block, std::size_t bytes) {
 
 
 TEST(HugePageHeap, smallAndLargeBlocksAfterItComeFromTheMarkedRange) {
-  ASSERT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr, 0), meshlit::HugePageHeap::reserved);
+  ASSERT_EQ(reserve_huge_page_heap(256 * MiB, nullptr, 0), HugePageHeap::reserved);
   // 8 MiB is below glibc's mmap threshold, 48 MiB above it (OpenMesh's edges at 1M faces):
   // both must come from the heap that was marked, not from mappings of their own.
   void* below = std::malloc(8 * MiB);
@@ -109,12 +116,12 @@ TEST(HugePageHeap, smallAndLargeBlocksAfterItComeFromTheMarkedRange) {
 
 TEST(HugePageHeap, reservingTouchesNoPage) {
   const long before = resident_kib();
-  ASSERT_EQ(meshlit::reserve_huge_page_heap(512 * MiB, nullptr, 0), meshlit::HugePageHeap::reserved);
+  ASSERT_EQ(reserve_huge_page_heap(512 * MiB, nullptr, 0), HugePageHeap::reserved);
   EXPECT_LT(resident_kib() - before, 8 * 1024) << "KiB resident before " << before;
 }
 
 TEST(HugePageHeap, freedBlocksAreReusedNotReturned) {
-  ASSERT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr, 0), meshlit::HugePageHeap::reserved);
+  ASSERT_EQ(reserve_huge_page_heap(256 * MiB, nullptr, 0), HugePageHeap::reserved);
   char* first = static_cast<char*>(std::malloc(40 * MiB));
   ASSERT_TRUE(first);
   touch(first, 40 * MiB);
@@ -129,7 +136,7 @@ TEST(HugePageHeap, freedBlocksAreReusedNotReturned) {
 }
 
 TEST(HugePageHeap, zeroTurnsItOff) {
-  EXPECT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, "0", 0), meshlit::HugePageHeap::turned_off);
+  EXPECT_EQ(reserve_huge_page_heap(256 * MiB, "0", 0), HugePageHeap::turned_off);
   void* block = std::malloc(8 * MiB);
   ASSERT_TRUE(block);
   EXPECT_FALSE(marked_huge(middle(block, 8 * MiB))) << mapping_of(middle(block, 8 * MiB)).flags;
@@ -137,8 +144,8 @@ TEST(HugePageHeap, zeroTurnsItOff) {
 }
 
 TEST(HugePageHeap, tooFewFreeHugeBlocksReserveNothing) {
-  EXPECT_EQ(meshlit::reserve_huge_page_heap(256 * MiB, nullptr, SIZE_MAX),
-            meshlit::HugePageHeap::too_few_free);
+  EXPECT_EQ(reserve_huge_page_heap(256 * MiB, nullptr, SIZE_MAX),
+            HugePageHeap::too_few_free);
   void* block = std::malloc(8 * MiB);
   ASSERT_TRUE(block);
   EXPECT_FALSE(marked_huge(middle(block, 8 * MiB))) << mapping_of(middle(block, 8 * MiB)).flags;
@@ -146,7 +153,7 @@ TEST(HugePageHeap, tooFewFreeHugeBlocksReserveNothing) {
 }
 
 TEST(HugePageHeap, anyOtherSettingLeavesItOn) {
-  EXPECT_EQ(meshlit::reserve_huge_page_heap(64 * MiB, "1", 0), meshlit::HugePageHeap::reserved);
+  EXPECT_EQ(reserve_huge_page_heap(64 * MiB, "1", 0), HugePageHeap::reserved);
 }
 
 #endif
