@@ -3,9 +3,11 @@
 // run and at the same multisampling; the 8-light scene specialized and not; and from reading
 // the file to the PNG, meshlit's pipeline against the stock one.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -52,6 +54,49 @@ FrameTiming meshlit_frames(const LoadedMesh& mesh, const Scene& scene, int sampl
   return time_frames(window, view.renderer(), frames);
 }
 
+// Steady frames of two renderers in one window, taken in turns: frame i of each side is drawn
+// within a few milliseconds of the other's, so the machine's swings from minute to minute (a
+// third and more here) fall on both sides alike. The pair's order alternates; only the
+// renderer being timed draws (SetDraw). Both first frames (program builds) come before.
+struct PairedTiming {
+  double a_ms = 0, b_ms = 0;  // means over the frames
+  double ratio = 0;           // the median of the per-pair ratios a / b
+};
+PairedTiming paired_frames(vtkRenderWindow* window, vtkRenderer* a, vtkRenderer* b, int frames) {
+  auto draw = [&](vtkRenderer* only) {
+    a->SetDraw(only == a);
+    b->SetDraw(only == b);
+    only->GetActiveCamera()->Modified();
+    const auto t0 = Clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    return ms(t0);
+  };
+  draw(a);
+  draw(b);
+  PairedTiming t;
+  std::vector<double> ratios;
+  for (int i = 0; i < frames; ++i) {
+    double ta, tb;
+    if (i % 2 == 0) {
+      ta = draw(a);
+      tb = draw(b);
+    } else {
+      tb = draw(b);
+      ta = draw(a);
+    }
+    t.a_ms += ta / frames;
+    t.b_ms += tb / frames;
+    ratios.push_back(ta / tb);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const std::size_t n = ratios.size();
+  t.ratio = n == 0 ? 0 : n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+  a->SetDraw(1);
+  b->SetDraw(1);
+  return t;
+}
+
 // VTK's own pipeline as its users write it: the PLY reader, vtkPolyDataNormals (splitting and
 // consistency off), the stock mapper with VTK's lighting (one automatic headlight).
 struct StockPipeline {
@@ -95,6 +140,7 @@ int bench_render(const BenchOptions& o) {
     double value;
   };
   std::vector<Row> rows;
+  std::vector<Row> pair_ratios;  // the median of the per-pair ratios, by case
   auto add = [&](const std::string& name, double v) {
     rows.push_back({name, v});
     if (o.json)
@@ -118,20 +164,32 @@ int bench_render(const BenchOptions& o) {
                          : shading == Shading::gouraud ? "gouraud"
                                                        : "phong";
       scene.shading = shading;
-      {  // meshlit
-        const FrameTiming t = meshlit_frames(mesh, scene, o.samples, true, frames);
-        add(tag + " " + mode + " meshlit frame", t.frame_ms);
+      {  // meshlit alone: its first frame, which builds the program
+        const FrameTiming t = meshlit_frames(mesh, scene, o.samples, true, 0);
         add(tag + " " + mode + " meshlit first frame (with shader build)", t.first_ms);
       }
-      {  // VTK's stock mapper, its own lighting
+      {  // meshlit and VTK's stock mapper (its own lighting) in one window, frames in turns
         OffscreenContext context(width, height);
         vtkGenericOpenGLRenderWindow* window = context.window();
         window->SetMultiSamples(o.samples);
+        SceneView view;
+        window->AddRenderer(view.renderer());
+        const Material m = resolve(Material{}, scene.material);
+        view.set_mesh(mesh, scene);
+        view.set_scene(scene, m, m, true);
         vtkNew<vtkRenderer> renderer;
         window->AddRenderer(renderer);
         StockPipeline stock(renderer, ply, shading);
-        const FrameTiming t = time_frames(window, renderer, frames);
-        add(tag + " " + mode + " stock frame", t.frame_ms);
+        const PairedTiming t = paired_frames(window, view.renderer(), renderer, frames);
+        add(tag + " " + mode + " meshlit frame", t.a_ms);
+        add(tag + " " + mode + " stock frame", t.b_ms);
+        pair_ratios.push_back({tag + " " + mode, t.ratio});
+        if (o.json)
+          std::printf("%s\n", nlohmann::json{{"bench", "render"},
+                                             {"case", tag + " " + mode + " frame ratio"},
+                                             {"ratio", t.ratio}}
+                                  .dump()
+                                  .c_str());
       }
     }
     // From the file to the PNG, in this process (no process start): meshlit against stock.
@@ -206,12 +264,11 @@ int bench_render(const BenchOptions& o) {
     std::printf(
         "ratios (meshlit / stock; issue 12's goals: each steady frame <= 1.0; file to PNG is "
         "in this process, without process start: `meshlit-bench pipeline` measures the goal)\n");
-    for (const Row& r : rows) {
-      const std::size_t at = r.name.find(" meshlit frame");
-      if (at == std::string::npos) continue;
-      const std::string base = r.name.substr(0, at);
-      std::printf("  %-30s %.2f\n", base.c_str(), r.value / get(base + " stock frame"));
-    }
+    std::printf("  steady frames: the median of %d per-pair ratios (frames in turns), and "
+                "the ratio of the means\n", frames);
+    for (const Row& r : pair_ratios)
+      std::printf("  %-30s %.2f  (%.2f)\n", r.name.c_str(), r.value,
+                  get(r.name + " meshlit frame") / get(r.name + " stock frame"));
     for (const Row& r : rows) {
       const std::size_t at = r.name.find(" gouraud meshlit file to PNG");
       if (at == std::string::npos) continue;
