@@ -17,6 +17,7 @@ file(GENERATE OUTPUT ${glsl_header} CONTENT "${glsl_text}")
 
 add_library(meshlit_lighting
   exact.cpp
+  fold.cpp
   model.cpp
   mtl.cpp
   scene_json.cpp

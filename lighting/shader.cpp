@@ -221,7 +221,8 @@ std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
   }
   u.push_back("meshlitFrontAlpha");
   if (plan.two_sided) u.push_back("meshlitBackAlpha");
-  if (plan.two_sided || plan.shading == Shading::phong) u.push_back("meshlitMirrored");
+  if (plan.two_sided || (plan.shading == Shading::phong && plan.fold_fallback))
+    u.push_back("meshlitMirrored");
   if (plan.shading == Shading::flat) {
     if (plan_uses_normal(plan) || plan_uses_position(plan)) u.push_back("meshlitFaceValues");
     if (plan_uses_normal(plan)) u.push_back("meshlitNormalMatrix");
@@ -281,7 +282,8 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
   }
   if (plan.shading == Shading::phong) {
     // The fold fallback below needs meshlitMirrored one-sided too.
-    const std::string mirrored = plan.two_sided ? "" : "uniform int meshlitMirrored;\n";
+    const std::string mirrored =
+        plan.two_sided || !plan.fold_fallback ? "" : "uniform int meshlitMirrored;\n";
     r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + alpha + mirrored + decl});
     // VTK's own fragment normal code turns back faces' normals round: one-sided lighting must
     // not, so it is replaced. Where the interpolated normal vanishes (a fold), the face normal:
@@ -294,14 +296,15 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
         // the plain normalization is enough (cheaper per fragment than meshlitNormalize).
         "  float meshlitNN = dot(normalVCVSOutput, normalVCVSOutput);\n"
         "  vec3 meshlitN =\n"
-        "      meshlitNN > 0.0 ? normalVCVSOutput * inversesqrt(meshlitNN) : vec3(0.0);\n"
-        "  if (meshlitN == vec3(0.0)) {\n"
-        "    meshlitN = meshlitNormalize(\n"
-        "        cross(meshlitNormalize(dFdx(meshlitP)), meshlitNormalize(dFdy(meshlitP))));\n"
-        "    if (gl_FrontFacing == (meshlitMirrored != 0)) meshlitN = -meshlitN;\n"
-        "  }\n"
-        "  bool meshlitFront = " +
-        front_facing + ";\n";
+        "      meshlitNN > 0.0 ? normalVCVSOutput * inversesqrt(meshlitNN) : vec3(0.0);\n";
+    if (plan.fold_fallback)
+      normal +=
+          "  if (meshlitN == vec3(0.0)) {\n"
+          "    meshlitN = meshlitNormalize(\n"
+          "        cross(meshlitNormalize(dFdx(meshlitP)), meshlitNormalize(dFdy(meshlitP))));\n"
+          "    if (gl_FrontFacing == (meshlitMirrored != 0)) meshlitN = -meshlitN;\n"
+          "  }\n";
+    normal += "  bool meshlitFront = " + front_facing + ";\n";
     r.push_back({false, "//VTK::Normal::Impl", normal});
     // Each vertex's eye normal made unit before it is interpolated, as the contract has it (and
     // so that the interpolator's n/w stays in float: at a scale of 1e-20, w is 5e-20 and n 1e20).

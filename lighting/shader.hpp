@@ -36,6 +36,10 @@ struct ShaderPlan {
   bool two_sided = false;
   SidePlan front, back;  // back only when two_sided
   std::size_t light_count = 0;
+  // Phong: the face normal where the interpolated one vanishes (the contract's fold). Always
+  // true from plan_shader; the view sets it false for a mesh whose normals cannot vanish
+  // (fold.hpp), and the fragment shader then has no such test.
+  bool fold_fallback = true;
 };
 
 // `specialize` false: every light gets every term (attenuation, spot, ambient, diffuse,

@@ -43,6 +43,7 @@
 
 #include "lighting/camera.hpp"
 #include "lighting/face_values_mapper.hpp"
+#include "lighting/fold.hpp"
 #include "lighting/model.hpp"
 #include "meshio/errors.hpp"
 #include "meshio/normals.hpp"
@@ -105,6 +106,11 @@ struct SceneView::Impl {
   };
   std::optional<Reach> reach;
   std::optional<CameraInputs> camera_inputs;
+  // The drawn triangles' smallest normal clearance (fold.hpp), with the `mesh_generation` it
+  // was found for: found the first time a Phong plan needs it.
+  std::optional<std::pair<unsigned, double>> normal_clearance;
+
+  double clearance();  // normal_clearance's value for the current mesh
 
   void upload(vtkShaderProgram* p);
   void cpu_colours();
@@ -283,6 +289,20 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(nm[c][r]);
   p->SetUniformMatrix3x3("meshlitNormalMatrix", mv);
+}
+
+double SceneView::Impl::clearance() {
+  if (!normal_clearance || normal_clearance->first != mesh_generation) {
+    double c = -1;  // no normals to draw with: take the fallback
+    auto* normals = vtkFloatArray::SafeDownCast(polydata->GetPointData()->GetNormals());
+    auto* corners = vtkTypeInt32Array::SafeDownCast(polydata->GetPolys()->GetConnectivityArray());
+    if (normals && corners && normals->GetNumberOfComponents() == 3)
+      c = min_normal_clearance(normals->GetPointer(0), std::size_t(normals->GetNumberOfTuples()),
+                               corners->GetPointer(0),
+                               std::size_t(corners->GetNumberOfValues() / 3));
+    normal_clearance = {mesh_generation, c};
+  }
+  return normal_clearance->second;
 }
 
 void SceneView::Impl::cpu_colours() {
@@ -612,7 +632,11 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     m.mapper->ScalarVisibilityOff();
     m.polydata->GetPointData()->SetScalars(nullptr);
   }
-  const ShaderPlan plan = plan_shader(s, front, back, specialize);
+  ShaderPlan plan = plan_shader(s, front, back, specialize);
+  // A mesh whose Phong normals cannot vanish gets no fold test (fold.hpp). Not specialized,
+  // the shader keeps it, as it keeps every other feature.
+  if (plan.shading == Shading::phong && specialize && !m.cpu)
+    plan.fold_fallback = interpolated_normal_may_vanish(m.clearance(), glm::dmat3(m.model));
   // The structure is the source the plan assembles: rebuild only when it differs.
   std::vector<ShaderReplacement> source = shader_replacements(plan);
   auto same = [](const std::vector<ShaderReplacement>& a, const std::vector<ShaderReplacement>& b) {

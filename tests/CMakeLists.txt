@@ -23,7 +23,7 @@ gtest_discover_tests(pages_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Inspection measures and --orient (docs/inspection.md).
 target_sources(meshio_tests PRIVATE inspect_test.cpp)
 
-add_executable(lighting_tests scene_test.cpp model_test.cpp camera_unit_test.cpp study_test.cpp)
+add_executable(lighting_tests scene_test.cpp model_test.cpp camera_unit_test.cpp study_test.cpp fold_test.cpp)
 target_link_libraries(lighting_tests PRIVATE meshlit::lighting GTest::gtest_main meshlit_warnings)
 # vtkCamera is the oracle of the elevation test (camera_unit_test.cpp).
 target_link_libraries(lighting_tests PRIVATE VTK::RenderingCore)

@@ -553,8 +553,9 @@ TEST(ShaderSource, directionalMattePhongHoldsNoSpotAttenuationOrSpecular) {
        {"meshlitSpot(", "meshlitAttenuation(", "meshlitSpecular(", "meshlitPointLight(", "Emissive",
         "meshlitShadeBack"})
     EXPECT_FALSE(contains(all, absent)) << absent;
-  // One-sided Phong still asks whether M mirrors: its fold fallback's face normal follows it.
-  EXPECT_TRUE(contains(b.fs, "meshlitMirrored"));
+  // A plane's normals cannot blend to zero: no fold test, and so no mirror uniform one-sided.
+  EXPECT_FALSE(contains(b.fs, "dFdx(meshlitP)"));
+  EXPECT_FALSE(contains(b.fs, "meshlitMirrored"));
   EXPECT_TRUE(contains(b.fs, "meshlitShadeFront"));  // Phong: lit in the fragment shader
   EXPECT_FALSE(contains(b.vs, "meshlitShadeFront"));
   for (const char* gone : {"meshlitSpotCosCutoff", "meshlitLightAttenuation",
@@ -586,6 +587,109 @@ TEST(ShaderSource, blinnHasNoReflectionVectorAndLightCountIsAConstant) {
   EXPECT_TRUE(contains(b.fs, "l + v"));
   EXPECT_TRUE(contains(b.fs, "meshlitLightPosition[3]"));
   EXPECT_TRUE(contains(b.fs, "// light 2"));
+}
+
+// Phong's fold test (the face normal where the blend vanishes) is in the fragment shader only
+// where some drawn triangle's normals can blend to zero (lighting/fold.hpp), and then one-sided
+// Phong asks whether M mirrors, as the face normal's side follows it. By hand: a quad whose
+// file normals are +x on the left and -x on the right blends to zero down its middle; a cube's
+// averaged corner normals have a clearance of 0.52, which a squash by 1e-4 (cond about 1.4e4)
+// brings below the 1e-3 margin; the torus's neighbouring normals are some degrees apart.
+TEST(ShaderSource, phongHasTheFoldTestOnlyWhereANormalBlendCanVanish) {
+  const LoadedMesh opposed = read_mesh_bytes(
+      "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 1 0 0\nvn -1 0 0\n"
+      "f 1//1 2//2 3//2 4//1\n",
+      "obj", "opposed.obj");
+  const LoadedMesh cube = read_mesh_file(std::string(MESHLIT_SAMPLE_DATA) + "/meshes/cube.obj");
+  const LoadedMesh torus =
+      as_loaded(make_surface({Surface::torus, 16, true, 2}).mesh, "torus");
+  struct Case {
+    const char* name;
+    const LoadedMesh& mesh;
+    std::string fields;
+    bool specialize;
+    bool fold;
+  };
+  const std::string light = R"("lights": [{"position": [0, 0, 1, 0]}])";
+  const std::vector<Case> cases = {
+      {"torus", torus, light, true, false},
+      {"cube", cube, light, true, false},
+      {"cubeSquashed", cube, light + R"(, "transform": [{"scale": [1, 1, 1e-4]}])", true, true},
+      {"opposedFileNormals", opposed, light + R"(, "normals": {"vertex": "file"})", true, true},
+      {"torusNotSpecialized", torus, light, false, true},
+      {"torusGouraud", torus, light + R"(, "shading": "gouraud")", true, false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Scene s = with(c.fields);
+    OffscreenContext context(s.width, s.height);
+    vtkGenericOpenGLRenderWindow* window = context.window();
+    SceneView view;
+    window->AddRenderer(view.renderer());
+    const Material m = resolve(Material{}, s.material);
+    view.set_mesh(c.mesh, s);
+    view.set_scene(s, m, m, c.specialize);
+    window->Render();
+    EXPECT_EQ(contains(view.fragment_source(), "dFdx(meshlitP)"), c.fold);
+    EXPECT_EQ(has(view.active_uniforms(), "meshlitMirrored"), c.fold);
+    EXPECT_EQ(view.plan().fold_fallback, c.fold || s.shading != Shading::phong);
+  }
+  // One view given the torus, then the quad: the answer is the new mesh's.
+  const Scene s = with(light + R"(, "normals": {"vertex": "file"})");
+  OffscreenContext context(s.width, s.height);
+  vtkGenericOpenGLRenderWindow* window = context.window();
+  SceneView view;
+  window->AddRenderer(view.renderer());
+  const Material m = resolve(Material{}, s.material);
+  const Scene computed = with(light);
+  view.set_mesh(torus, computed);
+  view.set_scene(computed, m, m, true);
+  window->Render();
+  EXPECT_FALSE(contains(view.fragment_source(), "dFdx(meshlitP)"));
+  view.set_mesh(opposed, s);
+  view.set_scene(s, m, m, true);
+  window->Render();
+  EXPECT_TRUE(contains(view.fragment_source(), "dFdx(meshlitP)")) << "the torus's answer kept";
+}
+
+// Leaving the fold test out changes no pixel where no blend can vanish: the torus and the
+// teapot lit per fragment with it (the unspecialized shader, which holds every term) and
+// without, byte for byte.
+TEST(PhongFold, leftOutWhereNoBlendCanVanishTheImageIsTheSame) {
+  const LoadedMesh torus = as_loaded(make_surface({Surface::torus, 24, true, 2}).mesh, "torus");
+  const LoadedMesh teapot =
+      read_mesh_file(std::string(MESHLIT_SAMPLE_DATA) + "/meshes/teapot.obj");
+  for (const LoadedMesh* mesh : {&torus, &teapot}) {
+    SCOPED_TRACE(mesh->path);
+    Scene s = with(R"("transform": [{"rotate": [50, 1, 0.3, 0]}],
+        "lights": [{"position": [1, 2, 3, 1]}, {"position": [-1, 0, 1, 0]}],
+        "material": {"specular": [0.6, 0.6, 0.6, 1], "shininess": 25})");
+    s.width = 200;
+    s.height = 150;
+    auto draw = [&](bool specialize, bool& fold) {
+      OffscreenContext context(s.width, s.height);
+      vtkGenericOpenGLRenderWindow* window = context.window();
+      SceneView view;
+      window->AddRenderer(view.renderer());
+      const Material m = resolve(Material{}, s.material);
+      view.set_mesh(*mesh, s);
+      view.set_scene(s, m, m, specialize);
+      window->Render();
+      fold = contains(view.fragment_source(), "dFdx(meshlitP)");
+      return read_rgb(window);
+    };
+    bool with_test = false, without_test = true;
+    const std::vector<unsigned char> kept = draw(false, with_test), left = draw(true, without_test);
+    ASSERT_TRUE(with_test);
+    ASSERT_FALSE(without_test);
+    std::size_t lit = 0, differ = 0;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      lit += kept[i] != 0;
+      differ += kept[i] != left[i];
+    }
+    EXPECT_GT(lit, 3000u) << "the mesh is not in view";
+    EXPECT_EQ(differ, 0u) << "bytes differ";
+  }
 }
 
 TEST(ShaderSource, noSpecializeHoldsEveryTerm) {
