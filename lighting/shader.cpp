@@ -202,6 +202,8 @@ ShaderPlan plan_shader(const Scene& scene, const Material& front, const Material
   p.light_count = scene.lights.size();
   p.front = plan_side(scene, front, specialize);
   if (p.two_sided) p.back = plan_side(scene, back, specialize);
+  p.discards_clear_fragments =
+      !specialize || front.diffuse.a <= 0 || (p.two_sided && back.diffuse.a <= 0);
   return p;
 }
 
@@ -233,6 +235,8 @@ std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
 
 std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
   std::vector<ShaderReplacement> r;
+  if (!plan.discards_clear_fragments)  // VTK 9.1's vtkPolyDataFS.glsl, word for word
+    r.push_back({false, "  if (gl_FragData[0].a <= 0.0)\n    {\n    discard;\n    }\n", ""});
   const std::string decl = declarations(plan);
   std::string alpha = "uniform float meshlitFrontAlpha;\n";
   if (plan.two_sided) alpha += "uniform float meshlitBackAlpha;\nuniform int meshlitMirrored;\n";

@@ -4,8 +4,10 @@
 // terms (point or directional, attenuation only where it is not [1, 0, 0], a spot only for a
 // spotlight, specular only where the light's and the material's specular are both non-zero),
 // emissive and global ambient only when non-zero, the back material only with two-sided
-// lighting, the reflection vector only for "phong" highlights. Uniform values are not part of
-// the source: moving a light or changing a colour never changes it.
+// lighting, the reflection vector only for "phong" highlights, Phong's fold test only for a mesh
+// whose normals can blend to zero (fold.hpp), the discard of clear fragments only for a side of
+// alpha 0. Other uniform values are not part of the source: moving a light or changing a colour
+// never changes it.
 //
 // The code goes into VTK 9.1's polydata shader templates as replacements of their tags (see
 // vtk_scene.cpp); this file knows the tags' names but no VTK.
@@ -40,6 +42,10 @@ struct ShaderPlan {
   // true from plan_shader; the view sets it false for a mesh whose normals cannot vanish
   // (fold.hpp), and the fragment shader then has no such test.
   bool fold_fallback = true;
+  // VTK's template drops fragments of alpha 0 or below (a discard, which keeps llvmpipe from
+  // testing depth before it shades). Alpha is the material's diffuse alpha, so only a scene
+  // with a side of alpha 0 has such fragments; specialized, the others go without.
+  bool discards_clear_fragments = true;
 };
 
 // `specialize` false: every light gets every term (attenuation, spot, ambient, diffuse,

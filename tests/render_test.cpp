@@ -652,43 +652,72 @@ TEST(ShaderSource, phongHasTheFoldTestOnlyWhereANormalBlendCanVanish) {
   EXPECT_TRUE(contains(view.fragment_source(), "dFdx(meshlitP)")) << "the torus's answer kept";
 }
 
-// Leaving the fold test out changes no pixel where no blend can vanish: the torus and the
-// teapot lit per fragment with it (the unspecialized shader, which holds every term) and
-// without, byte for byte.
-TEST(PhongFold, leftOutWhereNoBlendCanVanishTheImageIsTheSame) {
+// What specialization leaves out changes no pixel: the torus and the teapot in each shading,
+// drawn with the shader that holds every term (not specialized: Phong's fold test and the
+// discard of clear fragments in it) and with the specialized one (neither, as neither mesh's
+// normals can blend to zero and the material is opaque), byte for byte.
+TEST(Specialization, whatItLeavesOutChangesNoPixel) {
   const LoadedMesh torus = as_loaded(make_surface({Surface::torus, 24, true, 2}).mesh, "torus");
   const LoadedMesh teapot =
       read_mesh_file(std::string(MESHLIT_SAMPLE_DATA) + "/meshes/teapot.obj");
-  for (const LoadedMesh* mesh : {&torus, &teapot}) {
-    SCOPED_TRACE(mesh->path);
-    Scene s = with(R"("transform": [{"rotate": [50, 1, 0.3, 0]}],
-        "lights": [{"position": [1, 2, 3, 1]}, {"position": [-1, 0, 1, 0]}],
-        "material": {"specular": [0.6, 0.6, 0.6, 1], "shininess": 25})");
-    s.width = 200;
-    s.height = 150;
-    auto draw = [&](bool specialize, bool& fold) {
-      OffscreenContext context(s.width, s.height);
-      vtkGenericOpenGLRenderWindow* window = context.window();
-      SceneView view;
-      window->AddRenderer(view.renderer());
-      const Material m = resolve(Material{}, s.material);
-      view.set_mesh(*mesh, s);
-      view.set_scene(s, m, m, specialize);
-      window->Render();
-      fold = contains(view.fragment_source(), "dFdx(meshlitP)");
-      return read_rgb(window);
-    };
-    bool with_test = false, without_test = true;
-    const std::vector<unsigned char> kept = draw(false, with_test), left = draw(true, without_test);
-    ASSERT_TRUE(with_test);
-    ASSERT_FALSE(without_test);
-    std::size_t lit = 0, differ = 0;
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      lit += kept[i] != 0;
-      differ += kept[i] != left[i];
+  for (const char* shading : {"flat", "gouraud", "phong"})
+    for (const LoadedMesh* mesh : {&torus, &teapot}) {
+      SCOPED_TRACE(mesh->path + " " + shading);
+      Scene s = with(std::string(R"("shading": ")") + shading + R"(",
+          "transform": [{"rotate": [50, 1, 0.3, 0]}],
+          "lights": [{"position": [1, 2, 3, 1]}, {"position": [-1, 0, 1, 0]}],
+          "material": {"specular": [0.6, 0.6, 0.6, 1], "shininess": 25})");
+      s.width = 200;
+      s.height = 150;
+      auto draw = [&](bool specialize, std::string& fs) {
+        OffscreenContext context(s.width, s.height);
+        vtkGenericOpenGLRenderWindow* window = context.window();
+        SceneView view;
+        window->AddRenderer(view.renderer());
+        const Material m = resolve(Material{}, s.material);
+        view.set_mesh(*mesh, s);
+        view.set_scene(s, m, m, specialize);
+        window->Render();
+        fs = view.fragment_source();
+        return read_rgb(window);
+      };
+      std::string every, specialized;
+      const std::vector<unsigned char> kept = draw(false, every), left = draw(true, specialized);
+      ASSERT_TRUE(contains(every, "discard;"));
+      ASSERT_FALSE(contains(specialized, "discard;"));
+      ASSERT_EQ(contains(every, "dFdx(meshlitP)"), std::string(shading) == "phong");
+      ASSERT_FALSE(contains(specialized, "dFdx(meshlitP)"));
+      std::size_t lit = 0, differ = 0;
+      for (std::size_t i = 0; i < kept.size(); ++i) {
+        lit += kept[i] != 0;
+        differ += kept[i] != left[i];
+      }
+      EXPECT_GT(lit, 3000u) << "the mesh is not in view";
+      EXPECT_EQ(differ, 0u) << "bytes differ";
     }
-    EXPECT_GT(lit, 3000u) << "the mesh is not in view";
-    EXPECT_EQ(differ, 0u) << "bytes differ";
+}
+
+// The template's discard of fragments of alpha 0 or below stays only where a side's material
+// can have them: alpha 0 in front, or behind with two-sided lighting.
+TEST(ShaderSource, theDiscardOfClearFragmentsOnlyWhereASideHasAlphaZero) {
+  struct Case {
+    const char* name;
+    const char* fields;
+    bool discards;
+  };
+  const std::vector<Case> cases = {
+      {"opaque", R"("material": {"diffuse": [0.8, 0.8, 0.8, 1]})", false},
+      {"translucent", R"("material": {"diffuse": [0.8, 0.8, 0.8, 0.01]})", false},
+      {"clearFront", R"("material": {"diffuse": [0.8, 0.8, 0.8, 0]})", true},
+      {"clearFrontGouraud", R"("shading": "gouraud", "material": {"diffuse": [0.8, 0.8, 0.8, 0]})", true},
+      {"clearFrontFlat", R"("shading": "flat", "material": {"diffuse": [0.8, 0.8, 0.8, 0]})", true},
+      {"clearBackTwoSided", R"("two_sided": true, "back_material": {"diffuse": [0, 1, 0, 0]})", true},
+      {"clearBackOneSided", R"("back_material": {"diffuse": [0, 1, 0, 0]})", false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Built b = build(with(c.fields));
+    EXPECT_EQ(contains(b.fs, "discard;"), c.discards);
   }
 }
 
