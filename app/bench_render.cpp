@@ -168,25 +168,35 @@ int bench_render(const BenchOptions& o) {
         const FrameTiming t = meshlit_frames(mesh, scene, o.samples, true, 0);
         add(tag + " " + mode + " meshlit first frame (with shader build)", t.first_ms);
       }
-      {  // meshlit and VTK's stock mapper (its own lighting) in one window, frames in turns
+      // meshlit and VTK's stock mapper (its own lighting) in one window, frames in turns. Flat
+      // shading also each way it can light a face (the automatic pick is the goal's row).
+      std::vector<std::pair<std::string, FlatLighting>> ways = {{"", FlatLighting::automatic}};
+      if (shading == Shading::flat)
+        ways.insert(ways.end(), {{", per triangle", FlatLighting::per_triangle},
+                                 {", per fragment", FlatLighting::per_fragment}});
+      for (const auto& [way, flat_lighting] : ways) {
         OffscreenContext context(width, height);
         vtkGenericOpenGLRenderWindow* window = context.window();
         window->SetMultiSamples(o.samples);
         SceneView view;
         window->AddRenderer(view.renderer());
         const Material m = resolve(Material{}, scene.material);
+        view.set_flat_lighting(flat_lighting);
         view.set_mesh(mesh, scene);
         view.set_scene(scene, m, m, true);
         vtkNew<vtkRenderer> renderer;
         window->AddRenderer(renderer);
         StockPipeline stock(renderer, ply, shading);
         const PairedTiming t = paired_frames(window, view.renderer(), renderer, frames);
-        add(tag + " " + mode + " meshlit frame", t.a_ms);
-        add(tag + " " + mode + " stock frame", t.b_ms);
-        pair_ratios.push_back({tag + " " + mode, t.ratio});
+        std::string name = tag + " " + mode + way;
+        if (shading == Shading::flat && way.empty())
+          name += view.plan().flat_per_fragment ? " (per fragment)" : " (per triangle)";
+        add(name + " meshlit frame", t.a_ms);
+        add(name + " stock frame", t.b_ms);
+        pair_ratios.push_back({name, t.ratio});
         if (o.json)
           std::printf("%s\n", nlohmann::json{{"bench", "render"},
-                                             {"case", tag + " " + mode + " frame ratio"},
+                                             {"case", name + " frame ratio"},
                                              {"ratio", t.ratio}}
                                   .dump()
                                   .c_str());

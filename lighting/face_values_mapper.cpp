@@ -16,6 +16,7 @@
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
 #include <vtkTypeInt32Array.h>
+#include <vtk_glew.h>
 
 namespace meshlit {
 
@@ -137,10 +138,13 @@ void FaceValuesMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* po
 void FaceValuesMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act) {
   vtkOpenGLPolyDataMapper::RenderPieceStart(ren, act);  // builds the buffers when stale
   if (have_values_) texture_->Activate();
+  // VTK does not track this state: it is put back to GL's default (the last) after the draw.
+  if (first_vertex_provokes_) glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
 }
 
 void FaceValuesMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act) {
   if (have_values_) texture_->Deactivate();
+  if (first_vertex_provokes_) glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
   vtkOpenGLPolyDataMapper::RenderPieceFinish(ren, act);
 }
 

@@ -40,6 +40,11 @@ class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
   static FaceValuesMapper* New();
   vtkTypeMacro(FaceValuesMapper, vtkOpenGLPolyDataMapper);
   void ReleaseGraphicsResources(vtkWindow* window) override;
+  // Flat varyings from each triangle's first vertex (the polygon's own first) instead of GL's
+  // last: flat shading lit per fragment starts its lit point there (shader.cpp). Off by
+  // default: llvmpipe then orders a triangle's corners otherwise, and a pixel on an edge
+  // between two triangles can go to the other one.
+  void set_first_vertex_provokes(bool on) { first_vertex_provokes_ = on; }
 
  protected:
   FaceValuesMapper();
@@ -59,6 +64,7 @@ class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
   vtkTextureObject* texture_ = nullptr;
   vtkOpenGLBufferObject* buffer_ = nullptr;
   bool have_values_ = false;
+  bool first_vertex_provokes_ = false;
 };
 
 }  // namespace meshlit

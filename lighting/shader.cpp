@@ -207,6 +207,10 @@ ShaderPlan plan_shader(const Scene& scene, const Material& front, const Material
   return p;
 }
 
+bool flat_lit_per_fragment(std::size_t triangles, int width, int height) {
+  return 2.0 * double(triangles) > double(width) * double(height);
+}
+
 std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
   std::vector<std::string> u;
   // (the declarations above are the source of truth; this mirrors them for the tests)
@@ -244,6 +248,45 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
   const std::string front_facing =
       plan.two_sided ? "(gl_FrontFacing != (meshlitMirrored != 0))" : "true";
 
+  if (plan.shading == Shading::flat && plan.flat_per_fragment) {
+    // Lit in the fragment shader, by the fragment's triangle (gl_PrimitiveID): the same values
+    // and the same expression as the geometry stage below, so the same colour to the bit. The
+    // lit point starts from the triangle's first vertex, which reaches every fragment as a flat
+    // varying: the mapper draws with the first vertex provoking (FaceValuesMapper).
+    const bool position = plan_uses_position(plan), normal_used = plan_uses_normal(plan);
+    std::string fs;
+    if (position) {
+      fs += "flat in vec3 meshlitFirstVC;\n";
+      r.push_back({true, "//VTK::PositionVC::Dec",
+                   "//VTK::PositionVC::Dec\nflat out vec3 meshlitFirstVC;\n"});
+      r.push_back({true, "//VTK::PositionVC::Impl",
+                   "//VTK::PositionVC::Impl\n  meshlitFirstVC = vertexVCVSOutput.xyz;\n"});
+    }
+    if (normal_used || position) fs += glsl::face_values;
+    if (normal_used) fs += "uniform mat3 meshlitNormalMatrix;\n";
+    if (position) fs += std::string(glsl::face_centroid) + "uniform mat3 meshlitModelViewLinear;\n";
+    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + fs + alpha + decl});
+    r.push_back({false, "//VTK::Normal::Impl", ""});
+    std::string body, p = "vec3(0.0)", n = "vec3(0.0)";
+    if (normal_used) {
+      body += "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * "
+              "meshlitFaceNormal(gl_PrimitiveID));\n";
+      n = "meshlitN";
+    }
+    if (position) {
+      body += "  vec3 meshlitP = meshlitFirstVC + meshlitModelViewLinear * "
+              "meshlitFaceCentroidOffset(gl_PrimitiveID);\n";
+      p = "meshlitP";
+    }
+    // Two-sided: only the side the fragment shows is lit.
+    body += "  gl_FragData[0] = " +
+            (plan.two_sided ? front_facing + " ? " + side_colour(plan, "Front", p, n) + " : " +
+                                  side_colour(plan, "Back", p, "-" + n)
+                            : side_colour(plan, "Front", p, n)) +
+            ";\n";
+    r.push_back({false, "//VTK::Light::Impl", body});
+    return r;
+  }
   if (plan.shading == Shading::flat) {
     // Once per triangle, in a geometry shader: the vertices are shared between faces, so the
     // face's values come by the triangle's index (gl_PrimitiveIDIn) from a texture buffer, and

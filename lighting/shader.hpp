@@ -46,7 +46,18 @@ struct ShaderPlan {
   // testing depth before it shades). Alpha is the material's diffuse alpha, so only a scene
   // with a side of alpha 0 has such fragments; specialized, the others go without.
   bool discards_clear_fragments = true;
+  // Flat: each face's colour evaluated per fragment, from the values of the fragment's
+  // triangle, instead of once per triangle in a geometry stage. The same colours to the bit;
+  // which is faster depends on triangles against pixels (flat_lit_per_fragment).
+  bool flat_per_fragment = false;
 };
+
+// Whether flat shading is faster lit per fragment than per triangle for a mesh of `triangles`
+// drawn triangles in a width x height image: where there are more triangles than half the
+// pixels. On llvmpipe a geometry stage costs about as much per triangle as VTK's whole stock
+// flat frame, and lighting a fragment about as much as lighting a triangle there; at 800x600
+// the two cross near 250k triangles (docs/performance.md, "Flat shading").
+bool flat_lit_per_fragment(std::size_t triangles, int width, int height);
 
 // `specialize` false: every light gets every term (attenuation, spot, ambient, diffuse,
 // specular) and both materials their emissive and global ambient: the cost of not specializing.

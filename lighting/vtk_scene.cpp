@@ -88,6 +88,7 @@ struct SceneView::Impl {
   std::string vs, fs, gs;
   std::vector<std::string> uniforms;
   bool cpu = false;
+  FlatLighting flat_lighting = FlatLighting::automatic;
   std::string mesh_path;
   unsigned mesh_generation = 0;  // counts set_mesh calls
   std::vector<std::uint32_t> face_first_triangle;  // per mesh face, and one past the last
@@ -632,7 +633,20 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     m.mapper->ScalarVisibilityOff();
     m.polydata->GetPointData()->SetScalars(nullptr);
   }
+  int w = s.width, h = s.height;  // the image's size: the window's where it has one
+  if (vtkRenderWindow* rw = m.renderer->GetRenderWindow(); rw && rw->GetSize()[0] > 0) {
+    w = rw->GetSize()[0];
+    h = rw->GetSize()[1];
+  }
   ShaderPlan plan = plan_shader(s, front, back, specialize);
+  if (plan.shading == Shading::flat) {
+    const std::size_t triangles = m.face_first_triangle.empty() ? 0 : m.face_first_triangle.back();
+    plan.flat_per_fragment =
+        m.flat_lighting == FlatLighting::per_fragment ||
+        (m.flat_lighting == FlatLighting::automatic && flat_lit_per_fragment(triangles, w, h));
+  }
+  m.mapper->set_first_vertex_provokes(plan.shading == Shading::flat && plan.flat_per_fragment &&
+                                      !m.cpu);
   // A mesh whose Phong normals cannot vanish gets no fold test (fold.hpp). Not specialized,
   // the shader keeps it, as it keeps every other feature.
   if (plan.shading == Shading::phong && specialize && !m.cpu)
@@ -670,11 +684,6 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
 
   // The camera (camera.hpp), set again only when what it depends on changed: so that in the
   // app, editing a light keeps the camera the user turned.
-  int w = s.width, h = s.height;
-  if (vtkRenderWindow* rw = m.renderer->GetRenderWindow(); rw && rw->GetSize()[0] > 0) {
-    w = rw->GetSize()[0];
-    h = rw->GetSize()[1];
-  }
   const CameraInputs inputs{s.camera, m.model, w, h, m.mesh_generation};
   if (!m.camera_inputs || !(*m.camera_inputs == inputs)) {
     const CameraPose pose = resolve_camera(s.camera, world, w, h, s.file);
@@ -697,6 +706,10 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
 
 void SceneView::set_cpu_lighting(bool on) {
   impl_->cpu = on;
+}
+
+void SceneView::set_flat_lighting(FlatLighting where) {
+  impl_->flat_lighting = where;
 }
 
 bool SceneView::uploads_vertex_colours() const {

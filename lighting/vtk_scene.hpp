@@ -37,6 +37,12 @@ struct ViewStats {
   double shader_ms = 0;    // time of the first render after a structural change
 };
 
+enum class FlatLighting {
+  automatic,
+  per_triangle,  // once per triangle, in a geometry stage
+  per_fragment,  // in the fragment shader, by gl_PrimitiveID
+};
+
 class SceneView {
  public:
   SceneView();
@@ -59,6 +65,10 @@ class SceneView {
   // colours drawn unlit. Takes effect at the next set_scene; one-sided only (the vertex
   // colours cannot depend on which way a triangle faces).
   void set_cpu_lighting(bool on);
+  // Where flat shading evaluates each face's colour (the same colours either way, to the bit):
+  // automatic picks the faster for the mesh and image size (shader.hpp, flat_lit_per_fragment).
+  // Takes effect at the next set_scene.
+  void set_flat_lighting(FlatLighting where);
   // Whether the polydata VTK draws carries vertex colours (the shader path never does).
   bool uploads_vertex_colours() const;
 

@@ -35,10 +35,13 @@
 #include "offscreen_render.hpp"
 #include "lighting/model.hpp"
 #include "lighting/scene_json.hpp"
+#include "lighting/shader.hpp"
 #include "lighting/face_values_mapper.hpp"
 #include "lighting/vtk_scene.hpp"
+#include "meshio/generators.hpp"
 #include "meshio/normals.hpp"
 #include "meshio/read.hpp"
+#include "meshio/write.hpp"
 
 using namespace meshlit;
 
@@ -106,7 +109,19 @@ Result render_hexagon(const Scene& s, bool sliver_first = false) {
     faces.insert(faces.begin(), {6, 7, 8});
   }
   const LoadedMesh mesh = mesh_from_polygons(mesh_points, faces, "hexagon");
-  const test::Rendered r = test::render_offscreen(mesh, s);
+  // Lit once per triangle and lit per fragment: the same image to the byte, and the
+  // prediction below holds for both.
+  const test::Rendered r = test::render_offscreen(mesh, s, FlatLighting::per_triangle);
+  const test::Rendered f = test::render_offscreen(mesh, s, FlatLighting::per_fragment);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < r.rgb.size(); ++i) differ += r.rgb[i] != f.rgb[i];
+  EXPECT_EQ(differ, 0u) << "bytes differ between flat lit per triangle and per fragment";
+  if (differ) {
+    const std::string dir = ::testing::TempDir();
+    test::write_rgb_png(dir + "flat-per-triangle.png", r.rgb, s.width, s.height);
+    test::write_rgb_png(dir + "flat-per-fragment.png", f.rgb, s.width, s.height);
+    ADD_FAILURE() << "images in " << dir << "flat-per-{triangle,fragment}.png";
+  }
 
   glm::dvec3 centroid(0);
   std::vector<contract::V3> points;
@@ -368,4 +383,100 @@ TEST(FlatShader, anAmbientOnlyPointLightNeedsNoPointOrNormal) {
   EXPECT_TRUE(contains(q.gs, "meshlitFaceCentroidOffset(gl_PrimitiveIDIn)"));
   // And the colour is still the ambient term: 0.5 x material ambient 0.2 + global 0.2 x 0.2.
   expect_one_colour(render_hexagon(scene_of(ambient_only)));
+}
+
+// ---------------------------------------------------------------- per triangle or per fragment
+
+// Flat shading lights a face once per triangle (a geometry stage) or in every fragment (by
+// gl_PrimitiveID): the same values through the same expression, so each face has the same
+// colour to the bit. Only which of two triangles owns a pixel on their shared edge may differ
+// (per fragment draws with the first vertex provoking, and llvmpipe then orders the corners
+// otherwise, and a face thinner than a pixel can lose its line of pixels to a neighbour):
+// every pixel that differs must show a colour one image has within a pixel of it in the
+// other, and at most 2 % of the lit pixels may. Meshes of triangles, quads and a teapot's
+// polygons, under point and spot lights with highlights, two sides seen, a mirror, and a mesh
+// a million units from the origin.
+TEST(FlatLightingWays, bothGiveEveryFaceTheSameColour) {
+  const LoadedMesh torus = as_loaded(make_surface({Surface::torus, 20, true, 2}).mesh, "torus");
+  const LoadedMesh teapot =
+      read_mesh_file(std::string(MESHLIT_SAMPLE_DATA) + "/meshes/teapot.obj");
+  const LoadedMesh box = cube();
+  const std::vector<std::pair<const char*, std::string>> scenes = {
+      {"pointLightHighlight", R"("transform": [{"rotate": [40, 1, 0.5, 0]}])"},
+      {"twoSidedTurning", R"("two_sided": true, "back_material": {"diffuse": [0.1, 0.7, 0.2, 1]},
+          "transform": [{"rotate": [100, 0, 1, 0.2]}])"},
+      {"spotAndDirectional", R"("transform": [{"rotate": [30, 1, 1, 0]}], "lights": [
+          {"position": [0, 0, 3, 1], "spot": {"direction": [0, 0, -1], "cutoff": 20, "exponent": 4}},
+          {"position": [1, 1, 1, 0], "diffuse": [0.2, 0.2, 0.5, 1]}])"},
+      {"mirroredPhongHighlight", R"("specular": "phong",
+          "transform": [{"scale": [-1, 1, 1]}, {"rotate": [30, 1, 0, 0]}])"},
+      {"farFromTheOrigin", R"("transform": [{"translate": [1e6, -2e6, 0]}, {"rotate": [30, 1, 0, 0]}],
+          "camera": {"position": [1e6, -2e6, 5], "focal_point": [1e6, -2e6, 0], "view_up": [0, 1, 0]},
+          "lights": [{"position": [1e6, -2e6, 3, 1]}])"},
+  };
+  for (const LoadedMesh* mesh : {&torus, &teapot, &box})
+    for (const auto& [name, fields] : scenes) {
+      SCOPED_TRACE(mesh->path + " " + name);
+      const Scene s = scene_of(fields);
+      const test::Rendered a = test::render_offscreen(*mesh, s, FlatLighting::per_triangle);
+      const test::Rendered b = test::render_offscreen(*mesh, s, FlatLighting::per_fragment);
+      const int w = s.width, h = s.height;
+      auto at = [&](const test::Rendered& r, int x, int y) {
+        const std::size_t i = 3 * (std::size_t(y) * std::size_t(w) + std::size_t(x));
+        return glm::ivec3(r.rgb[i], r.rgb[i + 1], r.rgb[i + 2]);
+      };
+      // Whether colour c is within a pixel of (x, y) in r.
+      auto near = [&](const test::Rendered& r, int x, int y, glm::ivec3 c) {
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int u = x + dx, v = y + dy;
+            if (u >= 0 && v >= 0 && u < w && v < h && at(r, u, v) == c) return true;
+          }
+        return false;
+      };
+      int lit = 0, differ = 0, unexplained = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const glm::ivec3 ca = at(a, x, y), cb = at(b, x, y);
+          lit += ca != glm::ivec3(0);
+          if (ca == cb) continue;
+          ++differ;
+          unexplained += !near(a, x, y, cb) && !near(b, x, y, ca);
+        }
+      EXPECT_GT(lit, 500) << "too little in view";
+      EXPECT_EQ(unexplained, 0) << "pixels whose colour the other image has nowhere near";
+      EXPECT_LE(differ, lit / 50) << "pixels differ";
+      if (unexplained || differ > lit / 50) {
+        const std::string dir = ::testing::TempDir() + name;
+        test::write_rgb_png(dir + "-per-triangle.png", a.rgb, w, h);
+        test::write_rgb_png(dir + "-per-fragment.png", b.rgb, w, h);
+        ADD_FAILURE() << "images in " << dir << "-per-{triangle,fragment}.png";
+      }
+    }
+}
+
+// Automatic: per fragment where the mesh has more triangles than half the image's pixels.
+TEST(FlatLightingWays, automaticGoesPerFragmentPastHalfThePixels) {
+  EXPECT_FALSE(flat_lit_per_fragment(9600, 160, 120));  // exactly half: per triangle
+  EXPECT_TRUE(flat_lit_per_fragment(9601, 160, 120));
+  EXPECT_FALSE(flat_lit_per_fragment(0, 160, 120));
+  EXPECT_TRUE(flat_lit_per_fragment(1000000, 800, 600));
+  EXPECT_FALSE(flat_lit_per_fragment(20000, 800, 600));
+  // A torus of 40 x 20 quads, 1600 triangles: past half of 80x15, short of half of 160x120.
+  const LoadedMesh torus = as_loaded(make_surface({Surface::torus, 40, false, 1}).mesh, "torus");
+  for (const auto& [size, per_fragment] :
+       std::vector<std::pair<const char*, bool>>{{"[80, 15]", true}, {"[160, 120]", false}}) {
+    SCOPED_TRACE(size);
+    const Scene s = scene_of(std::string(R"("size": )") + size);
+    test::OffscreenScene drawn(torus, s);
+    ASSERT_EQ(drawn.view.const_actor_input()->GetNumberOfCells(), 1600);
+    EXPECT_EQ(drawn.view.plan().flat_per_fragment, per_fragment);
+    EXPECT_EQ(drawn.view.geometry_source().empty(), per_fragment);
+    EXPECT_EQ(contains(drawn.view.fragment_source(), "meshlitFaceNormal(gl_PrimitiveID)"),
+              per_fragment);
+    // Per fragment draws with the first vertex provoking, and puts GL's default back after.
+    GLint provoking = 0;
+    glGetIntegerv(GL_PROVOKING_VERTEX, &provoking);
+    EXPECT_EQ(provoking, GL_LAST_VERTEX_CONVENTION);
+  }
 }

@@ -29,12 +29,15 @@ struct Rendered {
 struct OffscreenScene {
   meshlit::OffscreenContext context;
   meshlit::SceneView view;
-  OffscreenScene(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s, bool cpu = false)
+  // `flat`: where flat shading lights a face (SceneView::set_flat_lighting).
+  OffscreenScene(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s, bool cpu = false,
+                 meshlit::FlatLighting flat = meshlit::FlatLighting::automatic)
       : context(s.width, s.height) {
     vtkGenericOpenGLRenderWindow* w = window();
     w->SetMultiSamples(0);
     w->AddRenderer(view.renderer());
     view.set_cpu_lighting(cpu);
+    view.set_flat_lighting(flat);
     const meshlit::Material front = meshlit::resolve(meshlit::Material{}, s.material),
                             back = meshlit::resolve(front, s.back_material);
     view.set_mesh(mesh, s);
@@ -45,8 +48,10 @@ struct OffscreenScene {
   std::vector<unsigned char> rgb() { return meshlit::read_rgb(window()); }
 };
 
-inline Rendered render_offscreen(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s) {
-  OffscreenScene drawn(mesh, s);
+inline Rendered render_offscreen(
+    const meshlit::LoadedMesh& mesh, const meshlit::Scene& s,
+    meshlit::FlatLighting flat = meshlit::FlatLighting::automatic) {
+  OffscreenScene drawn(mesh, s, false, flat);
   return {drawn.rgb(), drawn.view.stats().program_builds};
 }
 
