@@ -200,6 +200,9 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
   t = Clock::now();
   window->Render();
   const double first_ms = ms_since(t);
+  if (view.stats().program_failed)
+    throw RenderError("the GL did not compile meshlit's shader program for this scene (its log "
+                      "is above)");
   if (o.lighting == "shader" && view.stats().program_builds == 0 && !one_point)
     throw RenderError("the shader program was never built");
   double frame_ms = 0;

@@ -10,6 +10,8 @@
 #include <vtkOpenGLHelper.h>
 #include <vtkOpenGLIndexBufferObject.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkShader.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -133,6 +135,20 @@ void FaceValuesMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* po
   tris->Upload(reinterpret_cast<const unsigned int*>(polys->GetConnectivityArray32()->GetPointer(0)),
                n, vtkOpenGLBufferObject::ElementArrayBuffer);
   tris->IndexCount = n;
+}
+
+void FaceValuesMapper::BuildShaders(std::map<vtkShader::Type, vtkShader*> shaders,
+                                    vtkRenderer* ren, vtkActor* act) {
+  vtkOpenGLPolyDataMapper::BuildShaders(shaders, ren, act);
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  build_failed_ = window && !window->GetShaderCache()->ReadyShaderProgram(shaders);
+  if (!build_failed_) return;
+  shaders[vtkShader::Vertex]->SetSource(
+      "//VTK::System::Dec\nin vec4 vertexMC;\nuniform mat4 MCDCMatrix;\n"
+      "void main() { gl_Position = MCDCMatrix * vertexMC; }\n");
+  shaders[vtkShader::Geometry]->SetSource("");
+  shaders[vtkShader::Fragment]->SetSource(
+      "//VTK::System::Dec\n//VTK::Output::Dec\nvoid main() { gl_FragData[0] = vec4(0.0); }\n");
 }
 
 void FaceValuesMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act) {

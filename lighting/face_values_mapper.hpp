@@ -4,6 +4,7 @@
 // texture buffer read by gl_PrimitiveID); this one does it for any float array, so that a
 // flat-shaded mesh keeps its shared vertices instead of one vertex per face corner.
 
+#include <map>
 #include <vector>
 
 #include <vtkOpenGLPolyDataMapper.h>
@@ -45,6 +46,11 @@ class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
   // default: llvmpipe then orders a triangle's corners otherwise, and a pixel on an edge
   // between two triangles can go to the other one.
   void set_first_vertex_provokes(bool on) { first_vertex_provokes_ = on; }
+  // Whether the last program VTK was to build failed to compile or link. VTK 9.1 dereferences
+  // the missing program when the first build of a mapper fails (UpdateShaders), so the sources
+  // are tried in VTK's shader cache first (VTK's own call then finds them there) and a failed
+  // set is swapped for a blank program that draws nothing; the caller reports the failure.
+  bool build_failed() const { return build_failed_; }
 
  protected:
   FaceValuesMapper();
@@ -53,6 +59,8 @@ class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
   // For a surface of triangles (what SceneView::set_mesh makes), the index buffer is the
   // cells' connectivity uploaded as it is, every triangle kept; anything else is VTK's build.
   void BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly) override;
+  void BuildShaders(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                    vtkActor* act) override;
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
@@ -65,6 +73,7 @@ class FaceValuesMapper : public vtkOpenGLPolyDataMapper {
   vtkOpenGLBufferObject* buffer_ = nullptr;
   bool have_values_ = false;
   bool first_vertex_provokes_ = false;
+  bool build_failed_ = false;
 };
 
 }  // namespace meshlit

@@ -749,7 +749,9 @@ const ShaderPlan& SceneView::plan() const {
   return impl_->plan;
 }
 ViewStats SceneView::stats() const {
-  return impl_->stats;
+  ViewStats s = impl_->stats;
+  s.program_failed = impl_->mapper->build_failed();
+  return s;
 }
 std::string SceneView::vertex_source() const {
   return impl_->vs;

@@ -23,6 +23,12 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProperty.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPointData.h>
 #include <vtkFloatArray.h>
@@ -479,4 +485,50 @@ TEST(FlatLightingWays, automaticGoesPerFragmentPastHalfThePixels) {
     glGetIntegerv(GL_PROVOKING_VERTEX, &provoking);
     EXPECT_EQ(provoking, GL_LAST_VERTEX_CONVENTION);
   }
+}
+
+// ---------------------------------------------------------------- a program that fails
+
+// A program the GL refuses must not take the process down: VTK 9.1's UpdateShaders
+// dereferences the missing program when a mapper's first build fails (exit 139 before this).
+// The mapper tries the sources in the shader cache first and draws a blank stand-in instead,
+// saying so; meshlit-shot turns that into exit 4 with one line. Here the fragment shader is
+// broken through VTK's own shader replacements, and a good one is drawn after it.
+TEST(FailedProgram, isReportedAndDrawsNothingInsteadOfCrashing) {
+  OffscreenContext context(64, 48);
+  vtkGenericOpenGLRenderWindow* window = context.window();
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkNew<vtkPolyData> poly;
+  {
+    vtkNew<vtkPoints> p;
+    p->InsertNextPoint(-1, -1, 0);
+    p->InsertNextPoint(1, -1, 0);
+    p->InsertNextPoint(0, 1, 0);
+    vtkNew<vtkCellArray> tri;
+    const vtkIdType ids[3] = {0, 1, 2};
+    tri->InsertNextCell(3, ids);
+    poly->SetPoints(p);
+    poly->SetPolys(tri);
+  }
+  vtkNew<FaceValuesMapper> mapper;
+  mapper->SetInputData(poly);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(1, 1, 1);
+  actor->GetProperty()->LightingOff();
+  renderer->AddActor(actor);
+  renderer->SetBackground(0, 0, 0);
+  actor->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Light::Impl", true,
+                                                           "  this is not glsl;\n", false);
+  window->Render();
+  EXPECT_TRUE(mapper->build_failed());
+  const std::vector<unsigned char> blank = read_rgb(window);
+  EXPECT_EQ(std::count(blank.begin(), blank.end(), 0), std::ptrdiff_t(blank.size()))
+      << "the stand-in drew something";
+  actor->GetShaderProperty()->ClearAllShaderReplacements();
+  window->Render();
+  EXPECT_FALSE(mapper->build_failed());
+  const std::vector<unsigned char> drawn = read_rgb(window);
+  EXPECT_GT(std::count(drawn.begin(), drawn.end(), 255), 300) << "the good program drew nothing";
 }
