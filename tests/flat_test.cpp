@@ -400,8 +400,8 @@ TEST(FlatShader, anAmbientOnlyPointLightNeedsNoPointOrNormal) {
 // otherwise, and a face thinner than a pixel can lose its line of pixels to a neighbour):
 // every pixel that differs must show a colour one image has within a pixel of it in the
 // other, and at most 2 % of the lit pixels may. Meshes of triangles, quads and a teapot's
-// polygons, under point and spot lights with highlights, two sides seen, a mirror, and a mesh
-// a million units from the origin.
+// polygons, under point and spot lights with highlights, two sides seen, a mirror, two
+// translucent sides (depth peeling), and a mesh a million units from the origin.
 TEST(FlatLightingWays, bothGiveEveryFaceTheSameColour) {
   const LoadedMesh torus = as_loaded(make_surface({Surface::torus, 20, true, 2}).mesh, "torus");
   const LoadedMesh teapot =
@@ -416,6 +416,9 @@ TEST(FlatLightingWays, bothGiveEveryFaceTheSameColour) {
           {"position": [1, 1, 1, 0], "diffuse": [0.2, 0.2, 0.5, 1]}])"},
       {"mirroredPhongHighlight", R"("specular": "phong",
           "transform": [{"scale": [-1, 1, 1]}, {"rotate": [30, 1, 0, 0]}])"},
+      {"translucentTwoSided", R"("two_sided": true, "material": {"diffuse": [0.6, 0.45, 0.3, 0.5]},
+          "back_material": {"diffuse": [0.1, 0.7, 0.2, 0.7]}, "background": [0.2, 0.2, 0.6],
+          "transform": [{"rotate": [60, 1, 0.3, 0]}])"},
       {"farFromTheOrigin", R"("transform": [{"translate": [1e6, -2e6, 0]}, {"rotate": [30, 1, 0, 0]}],
           "camera": {"position": [1e6, -2e6, 5], "focal_point": [1e6, -2e6, 0], "view_up": [0, 1, 0]},
           "lights": [{"position": [1e6, -2e6, 3, 1]}])"},
