@@ -191,6 +191,32 @@ bool plan_uses_normal(const ShaderPlan& plan) {
   return uses_normal(plan.front) || (plan.two_sided && uses_normal(plan.back));
 }
 
+// Flat shading's face: the per-face values a plan reads, and its lit point and normal from them,
+// for triangle `id` (gl_PrimitiveIDIn in a geometry stage, gl_PrimitiveID per fragment) whose
+// first vertex in eye coordinates is `first`. One text for both ways, so that both compute the
+// same bits. What the plan's terms do not read is not fetched: a constant stands in.
+struct FlatFace {
+  std::string decl, body, p = "vec3(0.0)", n = "vec3(0.0)";
+};
+FlatFace flat_face(const ShaderPlan& plan, const std::string& id, const std::string& first) {
+  const bool position = plan_uses_position(plan), normal_used = plan_uses_normal(plan);
+  FlatFace f;
+  if (normal_used || position) f.decl += glsl::face_values;
+  if (normal_used) {
+    f.decl += "uniform mat3 meshlitNormalMatrix;\n";
+    f.body += "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * meshlitFaceNormal(" + id +
+              "));\n";
+    f.n = "meshlitN";
+  }
+  if (position) {
+    f.decl += std::string(glsl::face_centroid) + "uniform mat3 meshlitModelViewLinear;\n";
+    f.body += "  vec3 meshlitP = " + first + " + meshlitModelViewLinear * " +
+              "meshlitFaceCentroidOffset(" + id + ");\n";
+    f.p = "meshlitP";
+  }
+  return f;
+}
+
 }  // namespace
 
 ShaderPlan plan_shader(const Scene& scene, const Material& front, const Material& back,
@@ -253,37 +279,26 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
     // and the same expression as the geometry stage below, so the same colour to the bit. The
     // lit point starts from the triangle's first vertex, which reaches every fragment as a flat
     // varying: the mapper draws with the first vertex provoking (FaceValuesMapper).
-    const bool position = plan_uses_position(plan), normal_used = plan_uses_normal(plan);
     std::string fs;
-    if (position) {
+    if (plan_uses_position(plan)) {
       fs += "flat in vec3 meshlitFirstVC;\n";
       r.push_back({true, "//VTK::PositionVC::Dec",
                    "//VTK::PositionVC::Dec\nflat out vec3 meshlitFirstVC;\n"});
       r.push_back({true, "//VTK::PositionVC::Impl",
                    "//VTK::PositionVC::Impl\n  meshlitFirstVC = vertexVCVSOutput.xyz;\n"});
     }
-    if (normal_used || position) fs += glsl::face_values;
-    if (normal_used) fs += "uniform mat3 meshlitNormalMatrix;\n";
-    if (position) fs += std::string(glsl::face_centroid) + "uniform mat3 meshlitModelViewLinear;\n";
-    r.push_back({false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + fs + alpha + decl});
+    const FlatFace face = flat_face(plan, "gl_PrimitiveID", "meshlitFirstVC");
+    r.push_back(
+        {false, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + fs + face.decl + alpha + decl});
     r.push_back({false, "//VTK::Normal::Impl", ""});
-    std::string body, p = "vec3(0.0)", n = "vec3(0.0)";
-    if (normal_used) {
-      body += "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * "
-              "meshlitFaceNormal(gl_PrimitiveID));\n";
-      n = "meshlitN";
-    }
-    if (position) {
-      body += "  vec3 meshlitP = meshlitFirstVC + meshlitModelViewLinear * "
-              "meshlitFaceCentroidOffset(gl_PrimitiveID);\n";
-      p = "meshlitP";
-    }
+    const std::string &p = face.p, &n = face.n;
     // Two-sided: only the side the fragment shows is lit.
-    body += "  gl_FragData[0] = " +
-            (plan.two_sided ? front_facing + " ? " + side_colour(plan, "Front", p, n) + " : " +
-                                  side_colour(plan, "Back", p, "-" + n)
-                            : side_colour(plan, "Front", p, n)) +
-            ";\n";
+    const std::string body =
+        face.body + "  gl_FragData[0] = " +
+        (plan.two_sided ? front_facing + " ? " + side_colour(plan, "Front", p, n) + " : " +
+                              side_colour(plan, "Back", p, "-" + n)
+                        : side_colour(plan, "Front", p, n)) +
+        ";\n";
     r.push_back({false, "//VTK::Light::Impl", body});
     return r;
   }
@@ -292,26 +307,12 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
     // face's values come by the triangle's index (gl_PrimitiveIDIn) from a texture buffer, and
     // the point lit is the face's centroid, its first vertex (every fan triangle's first) plus
     // the offset. The colours reach the fragments unchanged (flat varyings).
-    const bool position = plan_uses_position(plan), normal_used = plan_uses_normal(plan);
+    const FlatFace face = flat_face(plan, "gl_PrimitiveIDIn", "vertexVCVSOutput[0].xyz");
+    const std::string &p = face.p, &n = face.n;
     std::string gs = "//VTK::System::Dec\n";
     if (plan.two_sided) gs += "#define MESHLIT_TWO_SIDED\n";
     gs += glsl::flat_triangle;
-    if (normal_used || position) gs += glsl::face_values;
-    if (normal_used) gs += "uniform mat3 meshlitNormalMatrix;\n";
-    if (position) gs += std::string(glsl::face_centroid) + "uniform mat3 meshlitModelViewLinear;\n";
-    gs += alpha + decl + "void main() {\n";
-    // What the plan's terms do not read is not fetched: a constant stands in.
-    std::string p = "vec3(0.0)", n = "vec3(0.0)";
-    if (normal_used) {
-      gs += "  vec3 meshlitN = meshlitNormalize(meshlitNormalMatrix * "
-            "meshlitFaceNormal(gl_PrimitiveIDIn));\n";
-      n = "meshlitN";
-    }
-    if (position) {
-      gs += "  vec3 meshlitP = vertexVCVSOutput[0].xyz + meshlitModelViewLinear * "
-            "meshlitFaceCentroidOffset(gl_PrimitiveIDIn);\n";
-      p = "meshlitP";
-    }
+    gs += face.decl + alpha + decl + "void main() {\n" + face.body;
     gs += "  meshlitEmitTriangle(" + side_colour(plan, "Front", p, n) +
           (plan.two_sided ? ",\n      " + side_colour(plan, "Back", p, "-" + n) : "") + ");\n}\n";
     r.push_back({false, "", gs, true});
