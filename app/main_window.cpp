@@ -272,7 +272,11 @@ void MainWindow::set_multisamples(int samples) {
       const QSignalBlocker quiet(k.action);
       k.action->setChecked(samples > 0);
     }
-  render();
+  // The plan depends on it (Phong's fold test stays under multisampling): set the scene again.
+  if (mesh_)
+    apply();
+  else
+    render();
 }
 
 int MainWindow::multisamples() const {

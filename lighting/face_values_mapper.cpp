@@ -12,6 +12,7 @@
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLShaderCache.h>
 #include <vtkShader.h>
+#include <vtkSmartPointer.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -141,7 +142,18 @@ void FaceValuesMapper::BuildShaders(std::map<vtkShader::Type, vtkShader*> shader
                                     vtkRenderer* ren, vtkActor* act) {
   vtkOpenGLPolyDataMapper::BuildShaders(shaders, ren, act);
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  build_failed_ = window && !window->GetShaderCache()->ReadyShaderProgram(shaders);
+  // The cache rewrites the sources it is given (its own substitutions, the outputs counted
+  // from gl_FragData): it gets copies, and VTK's call then rewrites the originals the same way
+  // and finds the program by them.
+  std::map<vtkShader::Type, vtkShader*> copies;
+  std::vector<vtkSmartPointer<vtkShader>> kept;
+  for (const auto& [type, shader] : shaders) {
+    kept.push_back(vtkSmartPointer<vtkShader>::New());
+    kept.back()->SetType(type);
+    kept.back()->SetSource(shader->GetSource());
+    copies[type] = kept.back();
+  }
+  build_failed_ = window && !window->GetShaderCache()->ReadyShaderProgram(copies);
   if (!build_failed_) return;
   shaders[vtkShader::Vertex]->SetSource(
       "//VTK::System::Dec\nin vec4 vertexMC;\nuniform mat4 MCDCMatrix;\n"

@@ -40,7 +40,13 @@ bool interpolated_normal_may_vanish(double clearance, const glm::dmat3& model_li
     for (int c = 0; c < 3; ++c) s += glm::dot(m[c], m[c]);
     return std::sqrt(s);
   };
-  const double cond = frobenius(model_linear) * frobenius(glm::inverse(model_linear));
+  const double size = frobenius(model_linear), inverse_size = frobenius(glm::inverse(model_linear));
+  // The normal matrix (M's inverse transpose, in float) has singular values between
+  // 1 / sigma_max(M) >= 1 / |M|_F and 1 / sigma_min(M) <= |M^-1|_F: past float's normal range a
+  // unit normal could come out as the zero vector, whatever its direction.
+  if (!(1 / size >= kNormalMatrixFloatRange[0]) || !(inverse_size <= kNormalMatrixFloatRange[1]))
+    return true;
+  const double cond = size * inverse_size;
   if (!std::isfinite(cond)) return true;
   return !(clearance / cond > kFoldMargin);
 }

@@ -27,6 +27,11 @@ namespace meshlit {
 // 1e-3 cannot round to the zero vector.
 constexpr double kFoldMargin = 1e-3;
 
+// The bound is about directions; the GPU's normal matrix is in float, where a scale below about
+// 1e-38 flushes a normal to zero. Its singular values must lie within these (with room for the
+// products of the vertex shader), or the test stays.
+constexpr double kNormalMatrixFloatRange[2] = {1e-34, 1e34};
+
 // The smallest clearance (above) over `triangles` triangles of three vertex indices each
 // (`corners`) into `normals` (xyz floats a vertex): min over the triangles of min_i u . n_i,
 // with n_i the unit vertex normals and u their normalized sum. -1 where a triangle has a zero
@@ -38,7 +43,9 @@ double min_normal_clearance(const float* normals, std::size_t vertices,
 // Whether some blend of a triangle's normals may come within kFoldMargin of vanishing under
 // `model_linear` (the model matrix's 3x3; a singular one, or a clearance at or below 0, may):
 // false only where clearance / cond(model_linear) > kFoldMargin, cond bounded above by
-// |M|_F |M^-1|_F.
+// |M|_F |M^-1|_F, and the normal matrix's scale is within kNormalMatrixFloatRange (1 / |M|_F
+// and |M^-1|_F bound it). Multisampling is the caller's: a pixel's one fragment is shaded at its
+// centre, which can lie outside a thin triangle, where the weights are not all >= 0.
 bool interpolated_normal_may_vanish(double clearance, const glm::dmat3& model_linear);
 
 }  // namespace meshlit

@@ -228,8 +228,9 @@ ShaderPlan plan_shader(const Scene& scene, const Material& front, const Material
   p.light_count = scene.lights.size();
   p.front = plan_side(scene, front, specialize);
   if (p.two_sided) p.back = plan_side(scene, back, specialize);
-  p.discards_clear_fragments =
-      !specialize || front.diffuse.a <= 0 || (p.two_sided && back.diffuse.a <= 0);
+  // As the GPU gets alpha: in float, where 1e-50 is 0.
+  p.discards_clear_fragments = !specialize || float(front.diffuse.a) <= 0 ||
+                               (p.two_sided && float(back.diffuse.a) <= 0);
   return p;
 }
 

@@ -175,6 +175,7 @@ void set_material(vtkShaderProgram* p, const std::string& side, const Material& 
 }  // namespace
 
 void SceneView::Impl::upload(vtkShaderProgram* p) {
+  stats.program_failed = stats.program_failed || mapper->build_failed();
   if (p != last_program) {
     // A program VTK (re)built: keep its source as compiled, and what stayed active.
     last_program = p;
@@ -553,6 +554,7 @@ void SceneView::set_mesh(const LoadedMesh& lm, const Scene& scene) {
   tris->SetData(cell_offsets, connectivity);
   impl_->mesh_path = lm.path;
   ++impl_->mesh_generation;
+  impl_->stats.program_failed = false;
   impl_->mesh_box = mesh_box;
   impl_->unreferenced = std::move(unreferenced);
   impl_->reach.reset();
@@ -649,7 +651,10 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
                                       !m.cpu);
   // A mesh whose Phong normals cannot vanish gets no fold test (fold.hpp). Not specialized,
   // the shader keeps it, as it keeps every other feature.
-  if (plan.shading == Shading::phong && specialize && !m.cpu)
+  // Multisampled, a pixel's fragment is shaded at its centre, inside the triangle or not.
+  const vtkRenderWindow* rw = m.renderer->GetRenderWindow();
+  const bool multisampled = rw && const_cast<vtkRenderWindow*>(rw)->GetMultiSamples() > 1;
+  if (plan.shading == Shading::phong && specialize && !m.cpu && !multisampled)
     plan.fold_fallback = interpolated_normal_may_vanish(m.clearance(), glm::dmat3(m.model));
   // The structure is the source the plan assembles: rebuild only when it differs.
   std::vector<ShaderReplacement> source = shader_replacements(plan);
@@ -662,6 +667,7 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     return true;
   };
   const bool structural = !m.have_plan || !same(source, m.source);
+  if (structural) m.stats.program_failed = false;  // the next draws build anew
   if (structural && !m.cpu) {
     vtkShaderProperty* sp = m.actor->GetShaderProperty();
     sp->ClearAllShaderReplacements();
@@ -749,9 +755,7 @@ const ShaderPlan& SceneView::plan() const {
   return impl_->plan;
 }
 ViewStats SceneView::stats() const {
-  ViewStats s = impl_->stats;
-  s.program_failed = impl_->mapper->build_failed();
-  return s;
+  return impl_->stats;
 }
 std::string SceneView::vertex_source() const {
   return impl_->vs;

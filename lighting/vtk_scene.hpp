@@ -35,8 +35,9 @@ struct ViewStats {
   int program_builds = 0;  // distinct shader programs VTK built for the actor so far
   double normals_ms = 0;   // the last set_mesh's normals
   double shader_ms = 0;    // time of the first render after a structural change
-  // The last program the GL was given did not compile or link: nothing was drawn (VTK has
-  // printed the GL's log). A bug in meshlit's GLSL, or a GL that refuses it.
+  // A program drawn since the last set_mesh or structural set_scene did not compile or link,
+  // and nothing was drawn with it (VTK has printed the GL's log). A bug in meshlit's GLSL, or
+  // a GL that refuses it.
   bool program_failed = false;
 };
 

@@ -85,8 +85,13 @@ TEST(FoldVanish, clearanceAgainstTheModelMatrixsCondition) {
       {"zeroClearance", 0, identity, true},
       {"noClearance", -1, identity, true},
       {"singular", 1, glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 0)), true},
-      // |M|_F overflows double: taken as may vanish (no bound), though cond is 1.
+      // Its determinant overflows double: taken as may vanish (no bound), though cond is 1.
       {"entriesPastDoublesSquare", 1, glm::dmat3(1e200), true},
+      // A uniform scale of 1e36: the normal matrix is 1e-36, where float cannot hold a unit
+      // normal's image through it (1 / |M|_F = 5.8e-37 < 1e-34); and 1e-36 the other way
+      // (|M^-1|_F = 1.7e36 > 1e34). 1e-30 and 1e30 above are within both.
+      {"normalMatrixBelowFloat", 1, glm::dmat3(1e36), true},
+      {"normalMatrixAboveFloat", 1, glm::dmat3(1e-36), true},
   };
   for (const Row& r : rows) {
     SCOPED_TRACE(r.name);

@@ -527,6 +527,7 @@ struct Built {
 Built build(const Scene& s, bool specialize = true) {
   OffscreenContext context(s.width, s.height);
   vtkGenericOpenGLRenderWindow* window = context.window();
+  window->SetMultiSamples(0);  // as meshlit-shot draws by default (VTK's own default is 8)
   SceneView view;
   window->AddRenderer(view.renderer());
   const Material front = resolve(Material{}, s.material), back = resolve(front, s.back_material);
@@ -609,6 +610,7 @@ TEST(ShaderSource, phongHasTheFoldTestOnlyWhereANormalBlendCanVanish) {
     std::string fields;
     bool specialize;
     bool fold;
+    int samples = 0;
   };
   const std::string light = R"("lights": [{"position": [0, 0, 1, 0]}])";
   const std::vector<Case> cases = {
@@ -618,12 +620,15 @@ TEST(ShaderSource, phongHasTheFoldTestOnlyWhereANormalBlendCanVanish) {
       {"opposedFileNormals", opposed, light + R"(, "normals": {"vertex": "file"})", true, true},
       {"torusNotSpecialized", torus, light, false, true},
       {"torusGouraud", torus, light + R"(, "shading": "gouraud")", true, false},
+      // Multisampled, a pixel is shaded at its centre, which can lie outside a thin triangle.
+      {"torusMultisampled", torus, light, true, true, 4},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const Scene s = with(c.fields);
     OffscreenContext context(s.width, s.height);
     vtkGenericOpenGLRenderWindow* window = context.window();
+    window->SetMultiSamples(c.samples);
     SceneView view;
     window->AddRenderer(view.renderer());
     const Material m = resolve(Material{}, s.material);
@@ -638,6 +643,7 @@ TEST(ShaderSource, phongHasTheFoldTestOnlyWhereANormalBlendCanVanish) {
   const Scene s = with(light + R"(, "normals": {"vertex": "file"})");
   OffscreenContext context(s.width, s.height);
   vtkGenericOpenGLRenderWindow* window = context.window();
+  window->SetMultiSamples(0);
   SceneView view;
   window->AddRenderer(view.renderer());
   const Material m = resolve(Material{}, s.material);
@@ -672,6 +678,7 @@ TEST(Specialization, whatItLeavesOutChangesNoPixel) {
       auto draw = [&](bool specialize, std::string& fs) {
         OffscreenContext context(s.width, s.height);
         vtkGenericOpenGLRenderWindow* window = context.window();
+        window->SetMultiSamples(0);
         SceneView view;
         window->AddRenderer(view.renderer());
         const Material m = resolve(Material{}, s.material);
@@ -698,7 +705,8 @@ TEST(Specialization, whatItLeavesOutChangesNoPixel) {
 }
 
 // The template's discard of fragments of alpha 0 or below stays only where a side's material
-// can have them: alpha 0 in front, or behind with two-sided lighting.
+// can have them: alpha 0 in front (or 1e-50, which is 0 in float), or behind with two-sided
+// lighting.
 TEST(ShaderSource, theDiscardOfClearFragmentsOnlyWhereASideHasAlphaZero) {
   struct Case {
     const char* name;
@@ -709,6 +717,7 @@ TEST(ShaderSource, theDiscardOfClearFragmentsOnlyWhereASideHasAlphaZero) {
       {"opaque", R"("material": {"diffuse": [0.8, 0.8, 0.8, 1]})", false},
       {"translucent", R"("material": {"diffuse": [0.8, 0.8, 0.8, 0.01]})", false},
       {"clearFront", R"("material": {"diffuse": [0.8, 0.8, 0.8, 0]})", true},
+      {"clearInFloat", R"("material": {"diffuse": [0.8, 0.8, 0.8, 1e-50]})", true},
       {"clearFrontGouraud", R"("shading": "gouraud", "material": {"diffuse": [0.8, 0.8, 0.8, 0]})", true},
       {"clearFrontFlat", R"("shading": "flat", "material": {"diffuse": [0.8, 0.8, 0.8, 0]})", true},
       {"clearBackTwoSided", R"("two_sided": true, "back_material": {"diffuse": [0, 1, 0, 0]})", true},
