@@ -29,19 +29,21 @@ struct Rendered {
 struct OffscreenScene {
   meshlit::OffscreenContext context;
   meshlit::SceneView view;
-  // `flat`: where flat shading lights a face (SceneView::set_flat_lighting).
+  // `flat`: where flat shading lights a face (SceneView::set_flat_lighting); `specialize`:
+  // set_scene's; `samples`: the window's multisamples (0, meshlit-shot's default).
   OffscreenScene(const meshlit::LoadedMesh& mesh, const meshlit::Scene& s, bool cpu = false,
-                 meshlit::FlatLighting flat = meshlit::FlatLighting::automatic)
+                 meshlit::FlatLighting flat = meshlit::FlatLighting::automatic,
+                 bool specialize = true, int samples = 0)
       : context(s.width, s.height) {
     vtkGenericOpenGLRenderWindow* w = window();
-    w->SetMultiSamples(0);
+    w->SetMultiSamples(samples);
     w->AddRenderer(view.renderer());
     view.set_cpu_lighting(cpu);
     view.set_flat_lighting(flat);
     const meshlit::Material front = meshlit::resolve(meshlit::Material{}, s.material),
                             back = meshlit::resolve(front, s.back_material);
     view.set_mesh(mesh, s);
-    view.set_scene(s, front, back, true);
+    view.set_scene(s, front, back, specialize);
     w->Render();
   }
   vtkGenericOpenGLRenderWindow* window() { return context.window(); }

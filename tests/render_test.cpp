@@ -626,35 +626,21 @@ TEST(ShaderSource, phongHasTheFoldTestOnlyWhereANormalBlendCanVanish) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const Scene s = with(c.fields);
-    OffscreenContext context(s.width, s.height);
-    vtkGenericOpenGLRenderWindow* window = context.window();
-    window->SetMultiSamples(c.samples);
-    SceneView view;
-    window->AddRenderer(view.renderer());
-    const Material m = resolve(Material{}, s.material);
-    view.set_mesh(c.mesh, s);
-    view.set_scene(s, m, m, c.specialize);
-    window->Render();
+    test::OffscreenScene drawn(c.mesh, s, false, FlatLighting::automatic, c.specialize, c.samples);
+    const SceneView& view = drawn.view;
     EXPECT_EQ(contains(view.fragment_source(), "dFdx(meshlitP)"), c.fold);
     EXPECT_EQ(has(view.active_uniforms(), "meshlitMirrored"), c.fold);
     EXPECT_EQ(view.plan().fold_fallback, c.fold || s.shading != Shading::phong);
   }
   // One view given the torus, then the quad: the answer is the new mesh's.
   const Scene s = with(light + R"(, "normals": {"vertex": "file"})");
-  OffscreenContext context(s.width, s.height);
-  vtkGenericOpenGLRenderWindow* window = context.window();
-  window->SetMultiSamples(0);
-  SceneView view;
-  window->AddRenderer(view.renderer());
-  const Material m = resolve(Material{}, s.material);
-  const Scene computed = with(light);
-  view.set_mesh(torus, computed);
-  view.set_scene(computed, m, m, true);
-  window->Render();
+  test::OffscreenScene drawn(torus, with(light));
+  SceneView& view = drawn.view;
   EXPECT_FALSE(contains(view.fragment_source(), "dFdx(meshlitP)"));
+  const Material m = resolve(Material{}, s.material);
   view.set_mesh(opposed, s);
   view.set_scene(s, m, m, true);
-  window->Render();
+  drawn.window()->Render();
   EXPECT_TRUE(contains(view.fragment_source(), "dFdx(meshlitP)")) << "the torus's answer kept";
 }
 
@@ -676,17 +662,9 @@ TEST(Specialization, whatItLeavesOutChangesNoPixel) {
       s.width = 200;
       s.height = 150;
       auto draw = [&](bool specialize, std::string& fs) {
-        OffscreenContext context(s.width, s.height);
-        vtkGenericOpenGLRenderWindow* window = context.window();
-        window->SetMultiSamples(0);
-        SceneView view;
-        window->AddRenderer(view.renderer());
-        const Material m = resolve(Material{}, s.material);
-        view.set_mesh(*mesh, s);
-        view.set_scene(s, m, m, specialize);
-        window->Render();
-        fs = view.fragment_source();
-        return read_rgb(window);
+        test::OffscreenScene drawn(*mesh, s, false, FlatLighting::automatic, specialize);
+        fs = drawn.view.fragment_source();
+        return drawn.rgb();
       };
       std::string every, specialized;
       const std::vector<unsigned char> kept = draw(false, every), left = draw(true, specialized);
