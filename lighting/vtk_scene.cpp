@@ -635,8 +635,9 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
     m.mapper->ScalarVisibilityOff();
     m.polydata->GetPointData()->SetScalars(nullptr);
   }
+  vtkRenderWindow* rw = m.renderer->GetRenderWindow();
   int w = s.width, h = s.height;  // the image's size: the window's where it has one
-  if (vtkRenderWindow* rw = m.renderer->GetRenderWindow(); rw && rw->GetSize()[0] > 0) {
+  if (rw && rw->GetSize()[0] > 0) {
     w = rw->GetSize()[0];
     h = rw->GetSize()[1];
   }
@@ -650,10 +651,9 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   m.mapper->set_first_vertex_provokes(plan.shading == Shading::flat && plan.flat_per_fragment &&
                                       !m.cpu);
   // A mesh whose Phong normals cannot vanish gets no fold test (fold.hpp). Not specialized,
-  // the shader keeps it, as it keeps every other feature.
-  // Multisampled, a pixel's fragment is shaded at its centre, inside the triangle or not.
-  const vtkRenderWindow* rw = m.renderer->GetRenderWindow();
-  const bool multisampled = rw && const_cast<vtkRenderWindow*>(rw)->GetMultiSamples() > 1;
+  // the shader keeps it, as it keeps every other feature; multisampled too, as a pixel's
+  // fragment is shaded at its centre, inside the triangle or not.
+  const bool multisampled = rw && rw->GetMultiSamples() > 1;
   if (plan.shading == Shading::phong && specialize && !m.cpu && !multisampled)
     plan.fold_fallback = interpolated_normal_may_vanish(m.clearance(), glm::dmat3(m.model));
   // The structure is the source the plan assembles: rebuild only when it differs.
