@@ -229,13 +229,17 @@ class Legacy {
 
   // vtkDataReader::ReadArray: `tuples` x `comps` values of `type`; integer values are returned
   // in `ints` when it is given. Then its check for blank lines and a METADATA block.
-  enum Allowed { kAny, kNumbers, kIntegers };
+  // kDataArrays: what VTK 9.1 downcasts to vtkDataArray (SCALARS, VECTORS, NORMALS, TENSORS,
+  // TEXTURE_COORDINATES): a string array there is not a vtkDataArray, so VTK leaks it and stops
+  // reading the section without an error, and what follows it (the normals, say) is lost.
+  enum Allowed { kAny, kDataArrays, kNumbers, kIntegers };
   void array(const std::string& type, long long tuples, long long comps, const std::string& what,
              Allowed allowed, std::vector<long long>* ints = nullptr) {
     const Kind k = kind_of(type);
     if (k == Kind::Unknown) fail(word_at_, what + ": unknown data type '" + type + "'");
     if (k == Kind::Variant) fail(word_at_, what + ": variant arrays are not read by meshlit");
-    if ((allowed != kAny && (k == Kind::String || k == Kind::Bit)) ||
+    if ((allowed != kAny && k == Kind::String) ||
+        (allowed >= kNumbers && k == Kind::Bit) ||
         (allowed == kIntegers && !is_integer(k)))
       fail(word_at_, what + ": data type '" + type + "' is not " +
                          (allowed == kIntegers ? "an integer type" : "a numeric type"));
@@ -592,6 +596,7 @@ class Legacy {
       if (starts(kw, "scalars")) {
         need_word("the scalars' name");
         const std::string type = need_word("the scalars' data type");
+        const std::size_t type_at = word_at_;
         std::string key = need_word("LOOKUP_TABLE or a component count");
         long long comps = 1;
         if (lower(key) != "lookup_table") {
@@ -604,15 +609,16 @@ class Legacy {
         }
         if (lower(key) != "lookup_table") fail(word_at_, where + ": expected LOOKUP_TABLE, found '" + key + "'");
         need_word("the lookup table's name");
-        array(type, n, comps, where, kAny);
+        word_at_ = type_at;  // a bad type is reported on its own line
+        array(type, n, comps, where, kDataArrays);
       } else if (starts(kw, "vectors") || starts(kw, "normals") || starts(kw, "tensors")) {
         const long long comps = starts(kw, "tensors6") ? 6 : starts(kw, "tensors") ? 9 : 3;
         need_word("the array's name");
-        array(need_word("the data type"), n, comps, where, kAny);
+        array(need_word("the data type"), n, comps, where, kDataArrays);
       } else if (starts(kw, "texture_coordinates")) {
         need_word("the array's name");
         const long long dim = integer("a dimension of 1, 2 or 3", 1, 3);
-        array(need_word("the data type"), n, dim, where, kAny);
+        array(need_word("the data type"), n, dim, where, kDataArrays);
       } else if (starts(kw, "global_ids")) {
         need_word("the array's name");
         array(need_word("the data type"), n, 1, where, kNumbers);

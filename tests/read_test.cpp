@@ -1060,6 +1060,10 @@ const BadCase kBad[] = {
     // mesh is empty" (a hunt).
     {"VtpPointsOfStrings", "bad_vtp_string_points.vtp", "line 4",
      "the Points array is of type 'String': points must be numbers"},
+    // Strings where VTK wants numbers: it leaked the array and dropped the rest of POINT_DATA
+    // without an error (the CI's fuzz pass). More kinds in HostileVtk.stringArrays...
+    {"VtkNormalsOfStrings", "bad_vtk_string_normals.vtk", "line 10",
+     "POINT_DATA NORMALS: data type 'utf8_string' is not a numeric type"},
     {"VtkMetadataComponentNamesShort", "bad_vtk_metadata_component_names_short.vtk", "line 14",
      "METADATA COMPONENT_NAMES: the file ends after 1 of the array's 3 component names"},
 };
@@ -2051,6 +2055,51 @@ TEST(HostileVtk, asciiListLongerThanTheBytesLeftIsRefusedBeforeReading) {
     ASSERT_TRUE(e.has_value()) << c.name;
     EXPECT_EQ(e->cause(), c.cause) << c.name << ": " << e->what();
     EXPECT_NE(e->place(), "") << c.name;
+  }
+}
+
+// A string array where VTK 9.1 wants a vtkDataArray (SCALARS, VECTORS, NORMALS, TENSORS,
+// TEXTURE_COORDINATES): VTK leaked it and stopped reading the section without an error, so the
+// file read as a mesh and the NORMALS after it were lost (the CI's fuzz pass, a leak in
+// vtkUnicodeStringArray). A bit array is a vtkDataArray and still reads.
+TEST(HostileVtk, stringArraysWhereVtkWantsNumbersAreRefused) {
+  struct Case {
+    const char* name;
+    std::string section;  // after POINT_DATA 3
+    const char* cause;    // empty: the file reads, with its normals
+  };
+  const std::string strings9 = "a\nb\nc\nd\ne\nf\ng\nh\ni\n";
+  const Case cases[] = {
+      {"scalarsOfStrings", "SCALARS s string 1\nLOOKUP_TABLE default\na\nb\nc\n",
+       "POINT_DATA SCALARS: data type 'string' is not a numeric type"},
+      {"vectorsOfUtf8Strings", "VECTORS v utf8_string\n" + strings9,
+       "POINT_DATA VECTORS: data type 'utf8_string' is not a numeric type"},
+      {"normalsOfStrings", "NORMALS m string\n" + strings9,
+       "POINT_DATA NORMALS: data type 'string' is not a numeric type"},
+      {"tensorsOfUtf8Strings", "TENSORS t utf8_string\n" + strings9 + strings9 + strings9,
+       "POINT_DATA TENSORS: data type 'utf8_string' is not a numeric type"},
+      {"textureCoordinatesOfStrings", "TEXTURE_COORDINATES t 2 string\na\nb\nc\nd\ne\nf\n",
+       "POINT_DATA TEXTURE_COORDINATES: data type 'string' is not a numeric type"},
+      {"scalarsOfBits", "SCALARS s bit 1\nLOOKUP_TABLE default\n0 1 1\n", ""},
+      {"pedigreeIdsOfStrings", "PEDIGREE_IDS p string\na\nb\nc\n", ""},
+  };
+  const std::string head =
+      "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+      "POLYGONS 1 4\n3 0 1 2\nPOINT_DATA 3\n";
+  const std::string normals = "NORMALS n float\n0 0 -1 0 0 -1 0 0 -1\n";
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    const std::string path = dir.file("strings.vtk");
+    write_text(path, head + c.section + normals);
+    if (*c.cause == '\0') {
+      const LoadedMesh m = meshlit::read_mesh_file(path);
+      EXPECT_EQ(m.file_corner_normals, std::vector<Vec3d>(3, Vec3d(0, 0, -1))) << c.name;
+      continue;
+    }
+    const std::optional<InputError> e = read_error(path);
+    ASSERT_TRUE(e.has_value()) << c.name;
+    EXPECT_EQ(e->cause(), c.cause) << c.name << ": " << e->what();
+    EXPECT_EQ(e->place(), "line 10") << c.name;  // the line of the type
   }
 }
 
