@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -108,10 +109,11 @@ class Vtp {
       for (std::size_t i = first; i < last; ++i) {
         const XmlArray& a = arrays_[i];
         if (a.piece != p) continue;
-        if (a.section == "PointData") values += need(a, pc.points, "PointData " + attr(a, "Name"));
+        if (a.section == "PointData")
+          values += need(a, pc.points, "PointData " + attr(a, "Name"), true);
         if (a.section == "CellData")
           values += need(a, pc.cells[0] + pc.cells[1] + pc.cells[2] + pc.cells[3],
-                         "CellData " + attr(a, "Name"));
+                         "CellData " + attr(a, "Name"), true);
       }
     }
     // Every other array (FieldData's, or one in a section VTK does not size by the piece):
@@ -559,7 +561,9 @@ class Vtp {
   }
 
   // The array must hold `tuples` tuples; returns the number of values VTK will hold.
-  u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what) const {
+  // exact_strings: a String array must hold exactly `tuples` x components strings, not more.
+  u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what,
+            bool exact_strings = false) const {
     const std::string type = attr(a, "type");
     check_type(a, what);
     // Strings take at least their terminating byte each (in ASCII, a word: the character codes
@@ -575,6 +579,36 @@ class Vtp {
     if (have < values)
       fail(a.at, what + ": " + std::to_string(std::uint64_t(values)) + " values are needed but the array holds " +
                      std::to_string(std::uint64_t(have)));
+    if (type == "String") {
+      // VTK 9.1 splits a String array's bytes at each 0 byte (in ASCII, each 0 among the
+      // character codes), one string each. In PointData or CellData, any count of strings but
+      // the array's own crashed it (segfault in vtkXMLDataReader::ReadPieceData: a hunt),
+      // fewer or more; in FieldData, fewer. An ASCII word must be a character code (VTK reads
+      // 256 as a 0, and stops at a word it cannot read), so that the count here is VTK's.
+      u128 ends = 0;
+      if (b.ascii) {
+        const std::string& t = a.text;
+        for (std::size_t i = 0; i < t.size();) {
+          while (i < t.size() && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+          const std::size_t w = i;
+          while (i < t.size() && !std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+          if (i == w) break;
+          long long v = 0;
+          const auto r = std::from_chars(t.data() + w, t.data() + i, v);
+          if (r.ec != std::errc() || r.ptr != t.data() + i || v < -128 || v > 255)
+            fail(a.at, what + ": '" + t.substr(w, std::min<std::size_t>(i - w, 40)) +
+                           "' is not a character code (-128 to 255) of a String array");
+          if (v == 0) ++ends;
+        }
+      } else {
+        const Block all = block(a, b.length);
+        ends = u128(std::count(all.data.begin(), all.data.end(), '\0'));
+      }
+      if (ends < values || (exact_strings && ends > values))
+        fail(a.at, what + ": " + std::to_string(std::uint64_t(values)) +
+                       (values == 1 ? " string is" : " strings are") + " needed but the array has " +
+                       std::to_string(std::uint64_t(ends)) + " (each ends with a 0 byte)");
+    }
     return values;
   }
 

@@ -1987,6 +1987,110 @@ TEST(HostileVtp, fieldDataArrayLongerThanItsBytesIsRefused) {
   EXPECT_EQ(meshlit::read_mesh_file(path).mesh.n_faces(), 1u);
 }
 
+// A zlib stream of `bytes` in one stored (uncompressed) deflate block, as inflate reads it.
+std::string zlib_stored(const std::string& bytes) {
+  std::string z = "\x78\x01\x01";
+  const std::uint16_t n = std::uint16_t(bytes.size());
+  z += char(n & 0xff), z += char(n >> 8), z += char(~n & 0xff), z += char((~n >> 8) & 0xff);
+  z += bytes;
+  std::uint32_t a = 1, b = 0;
+  for (const char c : bytes) a = (a + static_cast<unsigned char>(c)) % 65521, b = (b + a) % 65521;
+  const std::uint32_t adler = b << 16 | a;
+  for (int k = 3; k >= 0; --k) z += char(adler >> (8 * k) & 0xff);
+  return z;
+}
+
+// String arrays with their count of strings, in FieldData, PointData and CellData (ASCII and
+// base64): read past. A fuzz seed for them too (scripts/fuzz.sh takes tests/data/*.vtp).
+TEST(ReadVtk, stringArraysOfTheirOwnCountAreReadPast) {
+  const LoadedMesh m = meshlit::read_mesh_file(data("ok_vtp_string_arrays.vtp"));
+  EXPECT_EQ(m.mesh.n_faces(), 1u);
+  EXPECT_EQ(point(m, 1), Vec3d(1, 0, 0));
+}
+
+// VTK 9.1 splits a String array at its 0 bytes and, in PointData or CellData, crashed (SIGSEGV
+// in vtkXMLDataReader::ReadPieceData) on any count of strings but the array's own; in FieldData
+// on fewer (a hunt after the CI's fuzz pass). Each case runs in a child, so that a crash is a
+// failure of its own rather than the end of the test binary.
+TEST(HostileVtpDeathTest, stringArraysMustHoldTheirCountOfStrings) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  struct Case {
+    const char* name;
+    std::string section, tuples, format, strings;  // strings: the array's bytes
+    const char* cause;  // empty: the file reads
+  };
+  const Case cases[] = {
+      {"pointDataAsciiShort", "PointData", "", "ascii", std::string("a\0b\0", 4),
+       "PointData s: 3 strings are needed but the array has 2 (each ends with a 0 byte)"},
+      {"pointDataBase64Short", "PointData", "", "binary", std::string("a\0b\0c", 5),
+       "PointData s: 3 strings are needed but the array has 2 (each ends with a 0 byte)"},
+      {"cellDataAppendedOver", "CellData", "", "appended", std::string("a\0b\0", 4),
+       "CellData s: 1 string is needed but the array has 2 (each ends with a 0 byte)"},
+      {"pointDataCompressedOver", "PointData", "", "zlib", std::string("a\0b\0c\0d\0", 8),
+       "PointData s: 3 strings are needed but the array has 4 (each ends with a 0 byte)"},
+      {"fieldDataShort", "FieldData", "3", "ascii", std::string("a\0b\0", 4),
+       "FieldData s: 3 strings are needed but the array has 2 (each ends with a 0 byte)"},
+      {"asciiCodeVtkReadsAsZero", "PointData", "", "ascii", "",
+       "PointData s: '256' is not a character code (-128 to 255) of a String array"},
+      {"pointDataExact", "PointData", "", "zlib", std::string("a\0b\0c\0", 6), ""},
+      {"pointDataUnendedTail", "PointData", "", "appended", std::string("a\0b\0c\0d", 7), ""},
+      {"cellDataExactAscii", "CellData", "", "ascii", std::string("\xe2\x82\xac\0", 4), ""},
+      {"fieldDataMore", "FieldData", "2", "binary", std::string("a\0b\0c\0", 6), ""},
+  };
+  ScratchDir dir;
+  for (const Case& c : cases) {
+    std::string data, appended;
+    if (c.format == "ascii") {
+      for (const char ch : c.strings) data += std::to_string(int(static_cast<signed char>(ch))) + " ";
+      if (c.strings.empty()) data = "97 0 98 0 99 256";
+    } else if (c.format == "binary") {
+      data = base64(u32(std::uint32_t(c.strings.size())) + c.strings);
+    } else if (c.format == "zlib") {  // one block: count, block size, last block size, its size
+      const std::string z = zlib_stored(c.strings);
+      const std::uint32_t n = std::uint32_t(c.strings.size());
+      data = base64(u32(1) + u32(n) + u32(n) + u32(std::uint32_t(z.size()))) + base64(z);
+    } else {
+      appended = u32(std::uint32_t(c.strings.size())) + c.strings;
+    }
+    const std::string format = c.format == "zlib" ? "binary" : c.format;
+    const std::string array =
+        "<DataArray type=\"String\" Name=\"s\"" +
+        (c.tuples.empty() ? std::string() : " NumberOfTuples=\"" + c.tuples + "\"") +
+        " format=\"" + format + "\"" +
+        (format == "appended" ? std::string(" offset=\"0\"/>") : ">" + data + "</DataArray>");
+    const std::string text =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt32\"" +
+        std::string(c.format == "zlib" ? " compressor=\"vtkZLibDataCompressor\"" : "") +
+        ">\n<PolyData>\n<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n<" + c.section + ">" + array +
+        "</" + c.section + ">\n"
+        "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>\n"
+        "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>"
+        "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>\n</Piece>\n</PolyData>\n" +
+        (appended.empty() ? std::string() : "<AppendedData encoding=\"raw\">_" + appended + "\n</AppendedData>\n") +
+        "</VTKFile>\n";
+    const std::string path = dir.file(std::string(c.name) + ".vtp");
+    write_text(path, text);
+    const std::string want = c.cause;
+    // Exit 0: the expected outcome; 1: read without an error (or with the wrong one, printed);
+    // 2: something other than an InputError; a signal: VTK crashed.
+    auto child = [&] {
+      int code = 1;
+      try {
+        const LoadedMesh m = meshlit::read_mesh_file(path);
+        code = want.empty() && m.mesh.n_faces() == 1 ? 0 : 1;
+      } catch (const InputError& e) {
+        code = e.place() == "line 5" && e.cause() == want ? 0 : 1;
+        if (code) std::fprintf(stderr, "%s\n", e.what());
+      } catch (...) {
+        code = 2;
+      }
+      std::_Exit(code);
+    };
+    EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "") << c.name;
+  }
+}
+
 // A .vtp of one triangle whose offsets array is zlib-compressed (UInt64 headers): one block
 // said to be `block` bytes, made of `compressed` bytes of 0x01, which are no zlib stream.
 std::string compressed_offsets_vtp(std::uint64_t block, std::size_t compressed) {
