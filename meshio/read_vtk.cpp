@@ -57,9 +57,9 @@ void read_vtk_polydata(const std::string& path, bool xml, MeshBuilder& b) {
 
 void read_vtk_bytes(const std::string& bytes, bool xml, MeshBuilder& b) {
   const std::string& path = b.path();
-  std::string legacy;
+  std::string legacy, patched;
   if (xml) {
-    check_vtp(bytes, path);
+    patched = check_vtp(bytes, path);
   } else {
     legacy = check_legacy_vtk(bytes, path);
     if (legacy.size() > std::size_t(std::numeric_limits<int>::max()))
@@ -91,7 +91,7 @@ void read_vtk_bytes(const std::string& bytes, bool xml, MeshBuilder& b) {
   if (xml) {
     xml_reader->AddObserver(vtkCommand::ErrorEvent, cb);
     xml_reader->ReadFromInputStringOn();
-    xml_reader->SetInputString(bytes);
+    xml_reader->SetInputString(patched.empty() ? bytes : patched);
     xml_reader->Update();
     pd = xml_reader->GetOutput();
   } else {

@@ -18,9 +18,11 @@
 // over the tree: 150000 levels overflowed its stack). Every DataArray is located (inline ASCII,
 // inline base64, appended raw or base64; zlib-compressed or not), those of a Piece and FieldData's
 // alike, and its declared size (the Piece's counts, or a FieldData array's NumberOfTuples) must
-// be backed by the bytes present; cell offsets are decoded and must rise from 0 to at most the
-// connectivity's length. VTK 9.1 read past short base64 blocks (inventing faces) and allocated
-// whatever NumberOfPoints or NumberOfTuples said.
+// be backed by the bytes present; cell offsets are decoded and must rise from 0 to the
+// connectivity's length, the last one exactly it; a String array must hold its count of
+// 0-ended strings. VTK 9.1 read past short base64 blocks (inventing faces), allocated whatever
+// NumberOfPoints or NumberOfTuples said, dropped connectivity past the last offset without a
+// word, and crashed on String arrays of another count.
 //
 // Both also refuse a file whose counts would need more than 80% of the available memory.
 
@@ -34,8 +36,12 @@ namespace meshlit::detail {
 // returns the bytes VTK is to read (the file without its METADATA blocks).
 std::string check_legacy_vtk(const std::string& bytes, const std::string& path);
 
-// Throws InputError when a .vtp's arrays are not backed by its bytes.
-void check_vtp(const std::string& bytes, const std::string& path);
+// Throws InputError when a .vtp's arrays are not backed by its bytes, or when a later piece's
+// PointData or CellData arrays are not the first piece's (name, type and components, in order).
+// Returns the bytes VTK is to read when they differ from the file's: an empty PointData put into
+// each piece that has CellData but no PointData (VTK 9.1 crashes there on a CellData error);
+// an empty string when the file is read as it is.
+std::string check_vtp(const std::string& bytes, const std::string& path);
 
 // The polydata in `bytes` (XML if `xml`, else legacy) into `b`, after the check; b.finish()
 // is the caller's.

@@ -115,6 +115,7 @@ class Legacy {
   // The next whitespace-separated word ("" at the end), as operator>> reads it; VTK reads
   // words into 256-byte buffers, so a longer one would be split where this does not.
   std::size_t word_at_ = 0;
+  std::size_t normals_at_[2] = {std::string::npos, std::string::npos};  // POINT_DATA, CELL_DATA
   std::string word() {
     while (pos_ < s_.size() && space(s_[pos_])) ++pos_;
     word_at_ = pos_;
@@ -343,6 +344,7 @@ class Legacy {
       return got;
     };
     std::string line;
+    const std::size_t block_at = p;
     next_line(line);  // METADATA
     if (lower(line).find_first_not_of(' ', 8) != std::string::npos)
       fail(line_at, "a METADATA line with more on it: '" + line + "'");
@@ -392,7 +394,17 @@ class Legacy {
           if (!next_line(line) || line.compare(0, 4, "DATA") != 0)
             fail(line_at, info + ": key " + words[1] + " has no DATA line after its NAME line");
           // A string vector key's strings: the lines up to the next key or the block's end.
-          while (peek(line) && !line.empty() && line.compare(0, 5, "NAME ") != 0) next_line(line);
+          // vtkDataWriter writes a space in a string as %20, so a line with a space is not one
+          // (a block not ended by an empty line: VTK reads on to the next one, and the section
+          // that follows, POLYGONS or NORMALS, was lost without a word).
+          while (peek(line) && !line.empty() && line.compare(0, 5, "NAME ") != 0) {
+            next_line(line);
+            if (line.find(' ') != std::string::npos)
+              fail(line_at, "METADATA (line " + std::to_string(line_of(block_at)) + "): '" +
+                                line.substr(0, 40) +
+                                "' where an empty line should end the block (VTK would read "
+                                "it, and the lines up to the next empty one, as part of it)");
+          }
         }
       } else {
         fail(at, "METADATA: expected COMPONENT_NAMES, INFORMATION or an empty line, found '" +
@@ -613,6 +625,14 @@ class Legacy {
         array(type, n, comps, where, kDataArrays);
       } else if (starts(kw, "vectors") || starts(kw, "normals") || starts(kw, "tensors")) {
         const long long comps = starts(kw, "tensors6") ? 6 : starts(kw, "tensors") ? 9 : 3;
+        if (starts(kw, "normals")) {
+          // Only the first NORMALS becomes the normals: a second one was dropped silently.
+          std::size_t& first = normals_at_[point_data ? 0 : 1];
+          if (first != std::string::npos)
+            fail(word_at_, "a second NORMALS in " + std::string(point_data ? "POINT_DATA" : "CELL_DATA") +
+                               " (VTK would keep only the first, at line " + std::to_string(line_of(first)) + ")");
+          first = word_at_;
+        }
         need_word("the array's name");
         array(need_word("the data type"), n, comps, where, kDataArrays);
       } else if (starts(kw, "texture_coordinates")) {

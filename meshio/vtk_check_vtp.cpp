@@ -45,9 +45,9 @@ class Vtp {
  public:
   Vtp(const std::string& bytes, const std::string& path) : s_(bytes), path_(path) {}
 
-  void run() {
+  std::string run() {
     scan();
-    if (!root_seen_) return;  // not a VTKFile: VTK's own error says so
+    if (!root_seen_) return {};  // not a VTKFile: VTK's own error says so
     if (appended_base64_ && appended_ != std::string::npos) index_stops();
     const std::string order = root_.count("byte_order") ? root_["byte_order"] : "LittleEndian";
     big_endian_ = order == "BigEndian";
@@ -85,6 +85,7 @@ class Vtp {
         const std::string type = attr(*a, "type");
         if (type == "String" || type == "Bit")
           fail(a->at, "the Points array is of type '" + type + "': points must be numbers");
+        no_id_type(*a, "Points");
         values += need(*a, pc.points, "Points");
       }
       static const char* kCells[4] = {"Verts", "Lines", "Strips", "Polys"};
@@ -105,10 +106,30 @@ class Vtp {
           prev = o[i];
         }
         values += need(*conn, std::uint64_t(prev), std::string(kCells[c]) + " connectivity");
+        // VTK makes the cells from the offsets and drops the connectivity's rest without a word.
+        const u128 held = held_values(*conn);
+        if (held != u128(prev))
+          fail(off->at, std::string(kCells[c]) + ": the last offset is " + std::to_string(prev) +
+                            " but the connectivity holds " + std::to_string(std::uint64_t(held)) +
+                            " indices");
+      }
+      // The normals the file names must be there, as normals: VTK leaves a missing array or
+      // one of 2 components unset without an error, and the file's normals were dropped.
+      if (pc.has_normals) {
+        const XmlArray* n = find("PointData", pc.normals.c_str());
+        if (!n) fail(pc.point_data_at, "PointData Normals=\"" + pc.normals + "\" names no array of the piece's PointData");
+        const std::string nc = attr(*n, "NumberOfComponents"), type = attr(*n, "type");
+        if (nc != "3")
+          fail(n->at, "the Normals array '" + pc.normals + "' has " + (nc.empty() ? "1" : nc) +
+                          " components (normals have 3)");
+        if (type == "String" || type == "Bit")
+          fail(n->at, "the Normals array '" + pc.normals + "' is of type '" + type + "': normals must be numbers");
       }
       for (std::size_t i = first; i < last; ++i) {
         const XmlArray& a = arrays_[i];
         if (a.piece != p) continue;
+        if (a.section == "PointData" || a.section == "CellData")
+          no_id_type(a, a.section + " " + attr(a, "Name"));
         if (a.section == "PointData")
           values += need(a, pc.points, "PointData " + attr(a, "Name"), true);
         if (a.section == "CellData")
@@ -133,6 +154,46 @@ class Vtp {
       values += need(a, tuples, what);
     }
     check_memory(path_, values, points, faces, elements_);
+    // VTK 9.1 makes a multi-piece output's point and cell arrays from the first piece's and
+    // fills them from each later piece by position, unchecked: a String array filled from a
+    // Float32 one crashed it, and a later piece without the first's Normals left them unset.
+    for (const char* section : {"PointData", "CellData"}) {
+      auto layout = [&](std::size_t p) {  // each piece's own run of arrays_, as above
+        std::vector<std::string> out;
+        const std::size_t last = p + 1 < pieces_.size() ? pieces_[p + 1].first_array : arrays_.size();
+        for (std::size_t i = pieces_[p].first_array; i < last; ++i) {
+          const XmlArray& a = arrays_[i];
+          if (a.piece != p || a.section != section) continue;
+          const std::string nc = attr(a, "NumberOfComponents");
+          out.push_back("'" + attr(a, "Name") + "' (" + attr(a, "type") + ", " +
+                        (nc.empty() || nc == "1" ? "1 component" : nc + " components") + ")");
+        }
+        return out;
+      };
+      const std::vector<std::string> first = pieces_.empty() ? std::vector<std::string>() : layout(0);
+      for (std::size_t p = 1; p < pieces_.size(); ++p) {
+        const std::vector<std::string> here = layout(p);
+        for (std::size_t k = 0; k < std::max(here.size(), first.size()); ++k)
+          if (k >= here.size() || k >= first.size() || here[k] != first[k])
+            fail(pieces_[p].at, "piece " + std::to_string(p) + "'s " + section + " array " +
+                                    std::to_string(k) + " is " + (k < here.size() ? here[k] : "missing") +
+                                    " where the first piece's is " + (k < first.size() ? first[k] : "missing") +
+                                    " (VTK fills every piece's arrays from the first's, by position)");
+      }
+    }
+    // A CellData array VTK cannot read (a word that is not a number) sends VTK 9.1 to an error
+    // message naming the piece's PointData element, which it dereferences whether there is one
+    // or not (SIGSEGV): such a piece gets an empty PointData, which changes nothing else.
+    std::string patched;
+    std::size_t copied = 0;
+    for (const Piece& pc : pieces_) {
+      if (!pc.cell_data || pc.point_data || pc.body == std::string::npos) continue;
+      patched.append(s_, copied, pc.body - copied);
+      patched += "<PointData></PointData>";
+      copied = pc.body;
+    }
+    if (copied > 0) patched.append(s_, copied, std::string::npos);
+    return patched;
   }
 
  private:
@@ -140,6 +201,11 @@ class Vtp {
     std::uint64_t points = 0, cells[4] = {0, 0, 0, 0};
     std::size_t at = 0;
     std::size_t first_array = 0;  // its arrays are arrays_[first_array] to the next piece's
+    std::size_t body = std::string::npos;  // just past its start tag (npos: <Piece .../>)
+    bool point_data = false, cell_data = false;  // it has a PointData, a CellData element
+    std::string normals;  // its PointData's Normals attribute: the active normals' array name
+    bool has_normals = false;
+    std::size_t point_data_at = 0;
   };
   static bool sized_by_piece(const std::string& section) {
     return section == "Points" || section == "Verts" || section == "Lines" || section == "Strips" ||
@@ -253,8 +319,18 @@ class Vtp {
             fail(lt, std::string(kCounts[k]) + " " + it->second + " is beyond any file");
           (k == 0 ? pc.points : pc.cells[k - 1]) = v;
         }
+        if (!empty) pc.body = gt + 1;
         pieces_.push_back(pc);
         if (!empty) piece_depth = open.size() + 1;
+      } else if ((name == "PointData" || name == "CellData") && parent == "Piece" &&
+                 piece_depth == open.size()) {
+        Piece& pc = pieces_.back();
+        (name == "PointData" ? pc.point_data : pc.cell_data) = true;
+        if (name == "PointData" && attrs.count("Normals")) {
+          pc.has_normals = true;
+          pc.normals = attrs["Normals"];
+          pc.point_data_at = lt;
+        }
       } else if (name == "DataArray" || name == "Array" || parent == "FieldData") {
         // Every array, wherever it is (VTK's FieldData takes any element as one).
         XmlArray a;
@@ -561,6 +637,22 @@ class Vtp {
   }
 
   // The array must hold `tuples` tuples; returns the number of values VTK will hold.
+  // An IdType array in a piece: VTK 9.1's XML reader then reads none of the piece, without an
+  // error, and the file looked empty ("no points"). (In FieldData it reads.)
+  void no_id_type(const XmlArray& a, const std::string& what) const {
+    if (attr(a, "type") == "IdType")
+      fail(a.at, what + ": type 'IdType' in a piece, which VTK 9.1's XML reader does not read "
+                        "(write Int64)");
+  }
+
+  // The values an array's data holds: bytes over the word size (bits: 8 a byte; strings: a
+  // byte each at least), or its words in ASCII.
+  u128 held_values(const XmlArray& a) const {
+    const std::string type = attr(a, "type");
+    const Block b = block(a, 0);
+    return type == "Bit" ? 8 * b.length : b.ascii ? b.length : b.length / std::max(word_size(type), 1u);
+  }
+
   // exact_strings: a String array must hold exactly `tuples` x components strings, not more.
   u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what,
             bool exact_strings = false) const {
@@ -637,8 +729,8 @@ class Vtp {
 };
 }  // namespace
 
-void check_vtp(const std::string& bytes, const std::string& path) {
-  Vtp(bytes, path).run();
+std::string check_vtp(const std::string& bytes, const std::string& path) {
+  return Vtp(bytes, path).run();
 }
 
 }  // namespace meshlit::detail

@@ -1060,6 +1060,35 @@ const BadCase kBad[] = {
     // mesh is empty" (a hunt).
     {"VtpPointsOfStrings", "bad_vtp_string_points.vtp", "line 4",
      "the Points array is of type 'String': points must be numbers"},
+    // A hunt after the CI's fuzz leak (each file its reproducer). A CellData array VTK could
+    // not read, in a piece without PointData: SIGSEGV (VTK's message names the PointData
+    // element); an empty PointData is put in for VTK, and its own error is the message.
+    {"VtpCellDataNotANumber", "bad_vtp_celldata_not_a_number.vtp", "",
+     "VTK could not read it (vtkXMLPolyDataReader: Cannot read cell data array \"c\""},
+    // VTK fills a later piece's arrays from the first piece's, by position: a String one from
+    // a Float32 one was SIGSEGV; a later piece without the first's normals left them unset.
+    {"VtpPiecesStringThenFloat", "bad_vtp_pieces_string_then_float.vtp", "line 16",
+     "piece 1's PointData array 0 is 's' (Float32, 1 component) where the first piece's is 's' "
+     "(String, 1 component)"},
+    {"VtpNormalsOnlyInFirstPiece", "bad_vtp_normals_only_in_first_piece.vtp", "line 16",
+     "piece 1's PointData array 0 is missing where the first piece's is 'A' (Float32, 3 components)"},
+    // Each of these read with exit 0 and lost what the file says, without a word: indices past
+    // the last offset, the normals (IdType: the whole piece, "no points"), the polygons or the
+    // normals after a METADATA block that no empty line ends, a second NORMALS.
+    {"VtpOffsetsEndBeforeConnectivity", "bad_vtp_offsets_end_before_connectivity.vtp", "line 10",
+     "Polys: the last offset is 3 but the connectivity holds 4 indices"},
+    {"VtpIdTypeInAPiece", "bad_vtp_idtype_point_data.vtp", "line 13",
+     "PointData N: type 'IdType' in a piece, which VTK 9.1's XML reader does not read"},
+    {"VtpNormalsOfTwoComponents", "bad_vtp_normals_two_components.vtp", "line 13",
+     "the Normals array 'N' has 2 components (normals have 3)"},
+    {"VtpNormalsNameNoArray", "bad_vtp_normals_name_no_array.vtp", "line 5",
+     "PointData Normals=\"X\" names no array of the piece's PointData"},
+    {"VtkMetadataNotEndedBeforePolygons", "bad_vtk_metadata_no_empty_line.vtk", "line 11",
+     "METADATA (line 7): 'POLYGONS 2 8' where an empty line should end the block"},
+    {"VtkMetadataNotEndedBeforeNormals", "bad_vtk_metadata_no_empty_line_before_normals.vtk", "line 18",
+     "METADATA (line 14): 'NORMALS n float' where an empty line should end the block"},
+    {"VtkTwoNormals", "bad_vtk_two_normals.vtk", "line 12",
+     "a second NORMALS in POINT_DATA (VTK would keep only the first, at line 10)"},
     // Strings where VTK wants numbers: it leaked the array and dropped the rest of POINT_DATA
     // without an error (the CI's fuzz pass). More kinds in HostileVtk.stringArrays...
     {"VtkNormalsOfStrings", "bad_vtk_string_normals.vtk", "line 10",
@@ -2006,6 +2035,14 @@ TEST(ReadVtk, stringArraysOfTheirOwnCountAreReadPast) {
   const LoadedMesh m = meshlit::read_mesh_file(data("ok_vtp_string_arrays.vtp"));
   EXPECT_EQ(m.mesh.n_faces(), 1u);
   EXPECT_EQ(point(m, 1), Vec3d(1, 0, 0));
+}
+
+// A piece with CellData and no PointData reads as it is (VTK is given an empty PointData for
+// it, which must change nothing): its two faces and points.
+TEST(ReadVtk, cellDataWithoutPointDataReads) {
+  const LoadedMesh m = meshlit::read_mesh_file(data("ok_vtp_cell_data_only.vtp"));
+  EXPECT_EQ(m.mesh.n_faces(), 2u);
+  EXPECT_EQ(point(m, 3), Vec3d(1, 1, 0));
 }
 
 // VTK 9.1 splits a String array at its 0 bytes and, in PointData or CellData, crashed (SIGSEGV
