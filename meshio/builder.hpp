@@ -52,6 +52,10 @@ class MeshBuilder {
   // How the file counts vertices (OBJ from 1), for the vertex numbers in messages.
   void set_index_base(int base) { index_base_ = base; }
   const std::string& path() const { return path_; }
+  // A face given to add_face without normals though some of its corners had one in the file
+  // (OBJ's "f 1//1 2 3//3"): the file's normals are then dropped as "not every face corner
+  // has one", not as if the file had none.
+  void some_corners_had_normals() { some_corners_have_normals_ = true; }
   // A note for the report, in the file's order: after the faces added so far.
   void note(const std::string& message);
   LoadReport& report() { return out_.report; }

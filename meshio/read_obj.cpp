@@ -102,7 +102,7 @@ void read_obj(const std::string& bytes, MeshBuilder& b) {
   b.set_index_base(1);  // OBJ users count vertices from 1
   std::vector<Vec3d> fn;
   for (const PendingFace& f : faces) {
-    bool with_normals = true;
+    bool with_normals = true, any_normal = false;
     fn.resize(f.count);
     for (std::size_t i = 0; i < f.count; ++i) {
       if (corners[f.first + i] >= b.vertex_count())
@@ -112,11 +112,14 @@ void read_obj(const std::string& bytes, MeshBuilder& b) {
         throw InputError(b.path(), "line " + std::to_string(f.line),
                          "face refers to normal " + std::to_string(n + 1) + " but the file has " +
                              std::to_string(normals.size()));
-      if (n < 0)
+      if (n < 0) {
         with_normals = false;
-      else
+      } else {
         fn[i] = normals[std::size_t(n)];
+        any_normal = true;
+      }
     }
+    if (!with_normals && any_normal) b.some_corners_had_normals();
     b.add_face(&corners[f.first], f.count, Place{f.line, 0}, with_normals ? fn.data() : nullptr);
   }
 }

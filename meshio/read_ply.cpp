@@ -105,6 +105,7 @@ class PlyBinary {
     return 0;
   }
   bool at_end() const { return p_ == end_; }
+  std::size_t left() const { return std::size_t(end_ - p_); }
   bool swapped() const { return swap_; }
   // The next n bytes, for the caller to decode.
   const char* take(std::size_t n, const char* element, std::size_t index) {
@@ -170,6 +171,10 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
       if (!ply_type(t, p.type)) c.fail("unknown PLY property type '" + std::string(t) + "'");
       p.name = std::string(c.word());
       if (p.name.empty()) c.fail("property without a name");
+      // A property named twice: only one of them was read (the first x, the last index list).
+      for (const PlyProperty& q : elements.back().props)
+        if (q.name == p.name)
+          c.fail("a second property '" + p.name + "' in element '" + elements.back().name + "'");
       elements.back().props.push_back(std::move(p));
     } else if (kw == "end_header") {
       header_done = true;
@@ -211,7 +216,11 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     int found = -1;
     for (std::size_t i = 0; i < e.props.size(); ++i) {
       const PlyProperty& p = e.props[i];
-      if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) found = int(i);
+      if (!p.is_list || (p.name != "vertex_indices" && p.name != "vertex_index")) continue;
+      if (found >= 0)  // the other list's faces would be lost
+        throw InputError(b.path(), "header",
+                         "PLY " + e.name + " element has both a vertex_indices and a vertex_index list");
+      found = int(i);
     }
     if (found < 0)
       throw InputError(b.path(), "header", "PLY " + e.name + " element has no vertex_indices list");
@@ -375,6 +384,14 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     }
     add_pending_faces();
     add_strips();
+    // Lines after the last element are not read: said, as binary STL says its extra bytes.
+    std::size_t extra = 0;
+    std::string from;
+    while (c.next_line())
+      if (!c.at_line_end(false) && extra++ == 0) from = c.place_str();
+    if (extra > 0)
+      b.note(std::to_string(extra) + " line" + (extra == 1 ? "" : "s") +
+             " after the header's elements not read (from " + from + ")");
     return;
   }
 
@@ -445,6 +462,8 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   }
   add_pending_faces();
   add_strips();
+  if (!in.at_end())
+    b.note(std::to_string(in.left()) + " bytes after the header's elements not read");
 }
 
 }  // namespace meshlit::detail

@@ -119,9 +119,9 @@ class Vtp {
         const XmlArray* n = find("PointData", pc.normals.c_str());
         if (!n) fail(pc.point_data_at, "PointData Normals=\"" + pc.normals + "\" names no array of the piece's PointData");
         const std::string nc = attr(*n, "NumberOfComponents"), type = attr(*n, "type");
-        if (nc != "3")
-          fail(n->at, "the Normals array '" + pc.normals + "' has " + (nc.empty() ? "1" : nc) +
-                          " components (normals have 3)");
+        if (nc != "3")  // exactly "3", as the Points check asks ("3 " is refused by both)
+          fail(n->at, "the Normals array '" + pc.normals + "' has NumberOfComponents=\"" +
+                          (nc.empty() ? "1" : nc) + "\" (normals have \"3\")");
         if (type == "String" || type == "Bit")
           fail(n->at, "the Normals array '" + pc.normals + "' is of type '" + type + "': normals must be numbers");
       }
@@ -181,6 +181,16 @@ class Vtp {
                                     " (VTK fills every piece's arrays from the first's, by position)");
       }
     }
+    // The active normals are the first piece's: a later piece naming others (or none) lost them.
+    for (std::size_t p = 1; p < pieces_.size(); ++p) {
+      const Piece &a = pieces_[0], &b = pieces_[p];
+      if (a.has_normals != b.has_normals || a.normals != b.normals)
+        fail(b.has_normals ? b.point_data_at : b.at,
+             "piece " + std::to_string(p) + "'s PointData names " +
+                 (b.has_normals ? "Normals=\"" + b.normals + "\"" : "no Normals") + " where the first piece's names " +
+                 (a.has_normals ? "Normals=\"" + a.normals + "\"" : "none") +
+                 " (VTK takes the normals every piece is read with from the first)");
+    }
     // A CellData array VTK cannot read (a word that is not a number) sends VTK 9.1 to an error
     // message naming the piece's PointData element, which it dereferences whether there is one
     // or not (SIGSEGV): such a piece gets an empty PointData, which changes nothing else.
@@ -206,6 +216,7 @@ class Vtp {
     std::string normals;  // its PointData's Normals attribute: the active normals' array name
     bool has_normals = false;
     std::size_t point_data_at = 0;
+    std::map<std::string, std::size_t> sections;  // its Points, Polys, PointData...: where
   };
   static bool sized_by_piece(const std::string& section) {
     return section == "Points" || section == "Verts" || section == "Lines" || section == "Strips" ||
@@ -303,6 +314,18 @@ class Vtp {
                      ")");
       const std::string parent = open.empty() ? std::string() : open.back();
       bool is_array = false;
+      static const char* kSections[7] = {"Points", "Verts", "Lines", "Strips", "Polys",
+                                         "PointData", "CellData"};
+      if (parent == "Piece" && piece_depth == open.size() &&
+          std::find_if(std::begin(kSections), std::end(kSections),
+                       [&](const char* k) { return name == k; }) != std::end(kSections)) {
+        // VTK reads the last of each in a piece, the check the first: a second one was never
+        // checked (short base64 read past, invented points, normals lost).
+        auto [it, first] = pieces_.back().sections.emplace(name, lt);
+        if (!first)
+          fail(lt, "a second <" + name + "> in one piece (VTK would read only the last; the first is at line " +
+                       std::to_string(line_of(it->second)) + ")");
+      }
       if (name == "VTKFile" && !root_seen_) {
         root_ = attrs;
         root_seen_ = true;

@@ -1080,7 +1080,7 @@ const BadCase kBad[] = {
     {"VtpIdTypeInAPiece", "bad_vtp_idtype_point_data.vtp", "line 13",
      "PointData N: type 'IdType' in a piece, which VTK 9.1's XML reader does not read"},
     {"VtpNormalsOfTwoComponents", "bad_vtp_normals_two_components.vtp", "line 13",
-     "the Normals array 'N' has 2 components (normals have 3)"},
+     "the Normals array 'N' has NumberOfComponents=\"2\" (normals have \"3\")"},
     {"VtpNormalsNameNoArray", "bad_vtp_normals_name_no_array.vtp", "line 5",
      "PointData Normals=\"X\" names no array of the piece's PointData"},
     {"VtkMetadataNotEndedBeforePolygons", "bad_vtk_metadata_no_empty_line.vtk", "line 11",
@@ -1089,6 +1089,23 @@ const BadCase kBad[] = {
      "METADATA (line 14): 'NORMALS n float' where an empty line should end the block"},
     {"VtkTwoNormals", "bad_vtk_two_normals.vtk", "line 12",
      "a second NORMALS in POINT_DATA (VTK would keep only the first, at line 10)"},
+    // A second hunt: a second section of one kind in a piece went unchecked (VTK reads the
+    // last, the check read the first: a short base64 block read past, points invented from
+    // uninitialised memory, the first Polys replaced); normals named by a later piece only or
+    // in a PointData VTK does not read were lost; a PLY element with a property twice or two
+    // index lists read one of them.
+    {"VtpSecondPolys", "bad_vtp_second_polys.vtp", "line 7",
+     "a second <Polys> in one piece (VTK would read only the last; the first is at line 6)"},
+    {"VtpSecondPoints", "bad_vtp_second_points.vtp", "line 6",
+     "a second <Points> in one piece (VTK would read only the last; the first is at line 5)"},
+    {"VtpTwoPointData", "bad_vtp_two_point_data.vtp", "line 7",
+     "a second <PointData> in one piece (VTK would read only the last; the first is at line 7)"},
+    {"VtpNormalsOnlyInLaterPiece", "bad_vtp_normals_only_in_later_piece.vtp", "line 11",
+     "piece 1's PointData names Normals=\"n\" where the first piece's names none"},
+    {"PlyTwoIndexLists", "bad_ply_two_index_lists.ply", "header",
+     "PLY face element has both a vertex_indices and a vertex_index list"},
+    {"PlyPropertyTwice", "bad_ply_property_twice.ply", "line 6",
+     "a second property 'x' in element 'vertex'"},
     // Strings where VTK wants numbers: it leaked the array and dropped the rest of POINT_DATA
     // without an error (the CI's fuzz pass). More kinds in HostileVtk.stringArrays...
     {"VtkNormalsOfStrings", "bad_vtk_string_normals.vtk", "line 10",
@@ -2242,6 +2259,38 @@ TEST(HostileVtk, stringArraysWhereVtkWantsNumbersAreRefused) {
     EXPECT_EQ(e->cause(), c.cause) << c.name << ": " << e->what();
     EXPECT_EQ(e->place(), "line 10") << c.name;  // the line of the type
   }
+}
+
+// What follows the declared counts is not read, and the report says so (a hunt: OFF and PLY
+// dropped a second face line without a word, where binary STL already noted its extra bytes);
+// an OBJ face with normals at some corners drops the file's normals as such, not as "none".
+TEST(TrailingContent, linesAndBytesAfterTheDeclaredCountsAreNoted) {
+  const std::string off = "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n";
+  const LoadedMesh m_off = meshlit::read_mesh_bytes(off, "off", "extra.off");
+  EXPECT_EQ(m_off.mesh.n_faces(), 1u);
+  EXPECT_NE(joined(m_off.report.messages).find("1 line after the 1 declared faces not read (from line 8)"),
+            std::string::npos) << joined(m_off.report.messages);
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const LoadedMesh m_ply = meshlit::read_mesh_bytes(head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n\n3 1 2 0\n",
+                                                    "ply", "extra.ply");
+  EXPECT_NE(joined(m_ply.report.messages).find("2 lines after the header's elements not read (from line 14)"),
+            std::string::npos) << joined(m_ply.report.messages);
+  std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  bin.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  const std::int32_t tri[3] = {0, 1, 2};
+  bin += char(3);
+  bin.append(reinterpret_cast<const char*>(tri), sizeof tri);
+  bin += std::string(13, '\x01');
+  const LoadedMesh m_bin = meshlit::read_mesh_bytes(bin, "ply", "extra_binary.ply");
+  EXPECT_EQ(m_bin.mesh.n_faces(), 1u);
+  EXPECT_NE(joined(m_bin.report.messages).find("13 bytes after the header's elements not read"),
+            std::string::npos) << joined(m_bin.report.messages);
+  const LoadedMesh m_obj = meshlit::read_mesh_bytes(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2 3//1\n", "obj", "mixed.obj");
+  EXPECT_EQ(m_obj.file_normals_unusable, "not every face corner has one in it");
 }
 
 // ASCII STL is a stream of words: a facet written on one line was dropped without a word (a
