@@ -85,7 +85,8 @@ void read_off(const std::string& bytes, MeshBuilder& b) {
     if (!c.at_line_end() && extra++ == 0) from = c.place_str();
   if (extra > 0)
     b.note(std::to_string(extra) + " line" + (extra == 1 ? "" : "s") + " after the " +
-           std::to_string(nf) + " declared faces not read (from " + from + ")");
+           std::to_string(nf) + (nf == 1 ? " declared face" : " declared faces") + " not read (from " +
+           from + ")");
 }
 
 }  // namespace meshlit::detail

@@ -63,6 +63,7 @@ struct PlyElement {
   std::string name;
   std::size_t count = 0;
   std::vector<PlyProperty> props;
+  std::vector<std::string> read_names;  // its properties meshlit reads (x ... vertex_index), seen
 };
 
 // Reads binary values of PLY types with the file's byte order, bounds-checked.
@@ -171,10 +172,16 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
       if (!ply_type(t, p.type)) c.fail("unknown PLY property type '" + std::string(t) + "'");
       p.name = std::string(c.word());
       if (p.name.empty()) c.fail("property without a name");
-      // A property named twice: only one of them was read (the first x, the last index list).
-      for (const PlyProperty& q : elements.back().props)
-        if (q.name == p.name)
-          c.fail("a second property '" + p.name + "' in element '" + elements.back().name + "'");
+      // A property meshlit reads, named twice: only one of them was read (the first x, the
+      // last index list). Others (a second "red") lose nothing. Each name is looked for among
+      // the element's properties only while the read ones are few: no quadratic header.
+      static const char* kRead[8] = {"x", "y", "z", "nx", "ny", "nz", "vertex_indices", "vertex_index"};
+      if (std::find(std::begin(kRead), std::end(kRead), p.name) != std::end(kRead)) {
+        for (const std::string& q : elements.back().read_names)
+          if (q == p.name)
+            c.fail("a second property '" + p.name + "' in element '" + elements.back().name + "'");
+        elements.back().read_names.push_back(p.name);
+      }
       elements.back().props.push_back(std::move(p));
     } else if (kw == "end_header") {
       header_done = true;
@@ -463,7 +470,8 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
   add_pending_faces();
   add_strips();
   if (!in.at_end())
-    b.note(std::to_string(in.left()) + " bytes after the header's elements not read");
+    b.note(std::to_string(in.left()) + (in.left() == 1 ? " byte" : " bytes") +
+           " after the header's elements not read");
 }
 
 }  // namespace meshlit::detail

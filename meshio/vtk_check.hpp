@@ -19,8 +19,8 @@
 // inline base64, appended raw or base64; zlib-compressed or not), those of a Piece and FieldData's
 // alike, and its declared size (the Piece's counts, or a FieldData array's NumberOfTuples) must
 // be backed by the bytes present; cell offsets are decoded and must rise from 0 to the
-// connectivity's length, the last one exactly it; a String array must hold its count of
-// 0-ended strings. VTK 9.1 read past short base64 blocks (inventing faces), allocated whatever
+// connectivity's length, the last one exactly it; a String array must hold exactly its count of
+// 0-ended strings; a DOCTYPE, or a reference (&...;) in an array's data, is refused. VTK 9.1 read past short base64 blocks (inventing faces), allocated whatever
 // NumberOfPoints or NumberOfTuples said, dropped connectivity past the last offset without a
 // word, and crashed on String arrays of another count.
 //

@@ -96,6 +96,8 @@ class Vtp {
         if (!off || !conn)
           fail(pc.at, std::string("the piece has ") + std::to_string(pc.cells[c]) + " " + kCells[c] +
                           " cells but no offsets and connectivity arrays for them");
+        no_id_type(*off, std::string(kCells[c]) + " offsets");
+        no_id_type(*conn, std::string(kCells[c]) + " connectivity");
         values += need(*off, pc.cells[c], std::string(kCells[c]) + " offsets");
         const std::vector<long long> o = integers(*off, pc.cells[c]);
         long long prev = 0;
@@ -151,7 +153,7 @@ class Vtp {
       if (tuples > std::uint64_t(std::numeric_limits<int>::max()))
         fail(a.at, what + ": NumberOfTuples " + it->second + " is more than the " +
                        std::to_string(std::numeric_limits<int>::max()) + " VTK's reader takes");
-      values += need(a, tuples, what);
+      values += need(a, tuples, what, true);
     }
     check_memory(path_, values, points, faces, elements_);
     // VTK 9.1 makes a multi-piece output's point and cell arrays from the first piece's and
@@ -263,13 +265,22 @@ class Vtp {
     while (p < s_.size()) {
       const std::size_t lt = s_.find('<', p);
       if (lt == std::string::npos) break;
-      if (text_depth != 0 && open.size() == text_depth) arrays_.back().text.append(s_, p, lt - p);
+      if (text_depth != 0 && open.size() == text_depth) {
+        // A character reference ("&#32;") is one word here and two values to VTK.
+        const std::size_t amp = s_.find('&', p);
+        if (amp < lt) fail(amp, "a character or entity reference in an array's data");
+        arrays_.back().text.append(s_, p, lt - p);
+      }
       if (s_.compare(lt, 4, "<!--") == 0) {
         const std::size_t e = s_.find("-->", lt + 4);
         if (e == std::string::npos) fail(lt, "a comment that never ends");
         p = e + 3;
         continue;
       }
+      // A DOCTYPE may declare entities, which the XML parser VTK uses expands into markup
+      // (a Piece, a CellData) this check never sees: VTK never writes one (a review: SIGSEGV).
+      if (s_.compare(lt, 9, "<!DOCTYPE") == 0)
+        fail(lt, "a DOCTYPE (its entities would be read as markup this check does not see)");
       if (s_.compare(lt, 2, "<?") == 0 || s_.compare(lt, 2, "<!") == 0) {
         const std::size_t e = s_.find('>', lt);
         if (e == std::string::npos) fail(lt, "a declaration that never ends");
@@ -676,7 +687,8 @@ class Vtp {
     return type == "Bit" ? 8 * b.length : b.ascii ? b.length : b.length / std::max(word_size(type), 1u);
   }
 
-  // exact_strings: a String array must hold exactly `tuples` x components strings, not more.
+  // exact_strings: a String array must hold exactly `tuples` x components strings, not more
+  // (every caller asks it now; false only checks that there are enough).
   u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what,
             bool exact_strings = false) const {
     const std::string type = attr(a, "type");
@@ -696,10 +708,11 @@ class Vtp {
                      std::to_string(std::uint64_t(have)));
     if (type == "String") {
       // VTK 9.1 splits a String array's bytes at each 0 byte (in ASCII, each 0 among the
-      // character codes), one string each. In PointData or CellData, any count of strings but
-      // the array's own crashed it (segfault in vtkXMLDataReader::ReadPieceData: a hunt),
-      // fewer or more; in FieldData, fewer. An ASCII word must be a character code (VTK reads
-      // 256 as a 0, and stops at a word it cannot read), so that the count here is VTK's.
+      // character codes), one string each. Any count of strings but the array's own crashed
+      // it, fewer or more (segfaults in vtkXMLDataReader::ReadPieceData and, for FieldData,
+      // vtkXMLReader::ReadArrayValues: a hunt, a review). An ASCII word must be a character
+      // code (VTK reads 256 as a 0, and stops at a word it cannot read), so that the count
+      // here is VTK's. The data is held to be counted, as VTK holds it: both must fit.
       u128 ends = 0;
       if (b.ascii) {
         const std::string& t = a.text;
@@ -716,6 +729,11 @@ class Vtp {
           if (v == 0) ++ends;
         }
       } else {
+        const std::size_t have = available_memory();
+        if (have > 0 && 2 * b.length + 48 * values > u128(0.8 * double(have)))
+          fail(a.at, what + ": its " + std::to_string(std::uint64_t(b.length >> 20)) +
+                         " MiB of strings need more memory than the " + std::to_string(have >> 20) +
+                         " MiB available");
         const Block all = block(a, b.length);
         ends = u128(std::count(all.data.begin(), all.data.end(), '\0'));
       }

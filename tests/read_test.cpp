@@ -1106,6 +1106,14 @@ const BadCase kBad[] = {
      "PLY face element has both a vertex_indices and a vertex_index list"},
     {"PlyPropertyTwice", "bad_ply_property_twice.ply", "line 6",
      "a second property 'x' in element 'vertex'"},
+    // A review: a DOCTYPE's entity expanded into a CellData the check never saw (SIGSEGV), a
+    // character reference made two values of one word, IdType connectivity.
+    {"VtpDoctypeEntity", "bad_vtp_doctype_entity.vtp", "line 2",
+     "a DOCTYPE (its entities would be read as markup this check does not see)"},
+    {"VtpCharacterReference", "bad_vtp_character_reference.vtp", "line 6",
+     "a character or entity reference in an array's data"},
+    {"VtpIdTypeConnectivity", "bad_vtp_idtype_connectivity.vtp", "line 8",
+     "Polys connectivity: type 'IdType' in a piece"},
     // Strings where VTK wants numbers: it leaked the array and dropped the rest of POINT_DATA
     // without an error (the CI's fuzz pass). More kinds in HostileVtk.stringArrays...
     {"VtkNormalsOfStrings", "bad_vtk_string_normals.vtk", "line 10",
@@ -2062,9 +2070,9 @@ TEST(ReadVtk, cellDataWithoutPointDataReads) {
   EXPECT_EQ(point(m, 3), Vec3d(1, 1, 0));
 }
 
-// VTK 9.1 splits a String array at its 0 bytes and, in PointData or CellData, crashed (SIGSEGV
-// in vtkXMLDataReader::ReadPieceData) on any count of strings but the array's own; in FieldData
-// on fewer (a hunt after the CI's fuzz pass). Each case runs in a child, so that a crash is a
+// VTK 9.1 splits a String array at its 0 bytes and crashed (SIGSEGV in vtkXMLDataReader::
+// ReadPieceData, vtkXMLReader::ReadArrayValues for FieldData) on any count of strings but the
+// array's own (a hunt after the CI's fuzz pass; FieldData's "more" by a review). Each case runs in a child, so that a crash is a
 // failure of its own rather than the end of the test binary.
 TEST(HostileVtpDeathTest, stringArraysMustHoldTheirCountOfStrings) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
@@ -2089,7 +2097,11 @@ TEST(HostileVtpDeathTest, stringArraysMustHoldTheirCountOfStrings) {
       {"pointDataExact", "PointData", "", "zlib", std::string("a\0b\0c\0", 6), ""},
       {"pointDataUnendedTail", "PointData", "", "appended", std::string("a\0b\0c\0d", 7), ""},
       {"cellDataExactAscii", "CellData", "", "ascii", std::string("\xe2\x82\xac\0", 4), ""},
-      {"fieldDataMore", "FieldData", "2", "binary", std::string("a\0b\0c\0", 6), ""},
+      // At the PolyData's level, where VTK's writer puts it and its reader reads it (a review:
+      // more strings crashed there; inside a piece VTK reads none of it).
+      {"fieldDataMore", "FieldData", "2", "binary", std::string("a\0b\0c\0", 6),
+       "FieldData s: 2 strings are needed but the array has 3 (each ends with a 0 byte)"},
+      {"fieldDataExact", "FieldData", "2", "zlib", std::string("a\0b\0", 4), ""},
   };
   ScratchDir dir;
   for (const Case& c : cases) {
@@ -2116,8 +2128,9 @@ TEST(HostileVtpDeathTest, stringArraysMustHoldTheirCountOfStrings) {
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
         "header_type=\"UInt32\"" +
         std::string(c.format == "zlib" ? " compressor=\"vtkZLibDataCompressor\"" : "") +
-        ">\n<PolyData>\n<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n<" + c.section + ">" + array +
-        "</" + c.section + ">\n"
+        ">\n<PolyData>\n" + (c.section == "FieldData" ? "<FieldData>" + array + "</FieldData>\n" : std::string()) +
+        "<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n" +
+        (c.section == "FieldData" ? std::string() : "<" + c.section + ">" + array + "</" + c.section + ">\n") +
         "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>\n"
         "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>"
         "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>\n</Piece>\n</PolyData>\n" +
@@ -2134,7 +2147,7 @@ TEST(HostileVtpDeathTest, stringArraysMustHoldTheirCountOfStrings) {
         const LoadedMesh m = meshlit::read_mesh_file(path);
         code = want.empty() && m.mesh.n_faces() == 1 ? 0 : 1;
       } catch (const InputError& e) {
-        code = e.place() == "line 5" && e.cause() == want ? 0 : 1;
+        code = e.place() == (c.section == "FieldData" ? "line 4" : "line 5") && e.cause() == want ? 0 : 1;
         if (code) std::fprintf(stderr, "%s\n", e.what());
       } catch (...) {
         code = 2;
@@ -2268,7 +2281,7 @@ TEST(TrailingContent, linesAndBytesAfterTheDeclaredCountsAreNoted) {
   const std::string off = "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n";
   const LoadedMesh m_off = meshlit::read_mesh_bytes(off, "off", "extra.off");
   EXPECT_EQ(m_off.mesh.n_faces(), 1u);
-  EXPECT_NE(joined(m_off.report.messages).find("1 line after the 1 declared faces not read (from line 8)"),
+  EXPECT_NE(joined(m_off.report.messages).find("1 line after the 1 declared face not read (from line 8)"),
             std::string::npos) << joined(m_off.report.messages);
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
@@ -2291,6 +2304,17 @@ TEST(TrailingContent, linesAndBytesAfterTheDeclaredCountsAreNoted) {
   const LoadedMesh m_obj = meshlit::read_mesh_bytes(
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2 3//1\n", "obj", "mixed.obj");
   EXPECT_EQ(m_obj.file_normals_unusable, "not every face corner has one in it");
+}
+
+// A property meshlit does not read may come twice (a second "red" loses nothing): only x, y,
+// z, nx, ny, nz and the index lists are held to one each (PlyPropertyTwice).
+TEST(PlyHeader, aSecondPropertyMeshlitDoesNotReadIsHarmless) {
+  const LoadedMesh m = meshlit::read_mesh_bytes(
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar red\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0 1 1\n1 0 0 1 1\n0 1 0 1 1\n3 0 1 2\n",
+      "ply", "red_twice.ply");
+  EXPECT_EQ(m.mesh.n_faces(), 1u);
 }
 
 // ASCII STL is a stream of words: a facet written on one line was dropped without a word (a
