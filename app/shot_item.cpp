@@ -242,6 +242,14 @@ int render_shot(const ShotOptions& o, const ShotItem& item, ShotRenderer& render
     // was drawn black, a review).
     fixed.camera.clipping_range = scene.camera.clipping_range;
     const int n = std::max(o.frames_turn, o.frames_orbit);
+    // Every turned frame's scene is checked before the first frame is written (the 1e18 reach
+    // is the turned mesh's): a frame refused after others were written left them behind.
+    if (o.frames_turn > 0)
+      for (int k = 1; k < n; ++k) {
+        Scene turned_scene = fixed;
+        turned_scene.transform = turned(fixed.transform, fp, up, 360.0 * k / n);
+        view.set_scene(turned_scene, front, back, !o.no_specialize);
+      }
     for (int k = 0; k < n; ++k) {
       const double degrees = 360.0 * k / n;
       if (o.frames_turn > 0) {

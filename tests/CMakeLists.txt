@@ -331,6 +331,9 @@ output_test(out_shotLinkToDevFullRefused "cli;osmesa" "ln -s /dev/full full.png 
 output_test(out_shotFifoRefused "cli;osmesa" "mkfifo f.png && timeout 60 ${expect} 1 'f.png: is a FIFO, not a regular file' ${shot} ${cube} --size 32x24 -o f.png && test -p f.png && ${only} 'f.png '")
 output_test(out_shotDirectoryRefused "cli;osmesa" "mkdir d.jpg && ${expect} 1 'd.jpg: is a directory, not a regular file' ${shot} ${cube} --size 32x24 -o d.jpg && ${only} 'd.jpg '")
 output_test(out_shotTurntableFrameRefused "cli;osmesa" "mkdir t-0001.png && ${expect} 1 't-0001.png: is a directory' ${shot} ${cube} --size 32x24 --turntable 2 -o t.png && ${only} 't-0001.png '")
+# A turned frame refused (the turned mesh past 1e18) after others were written left them behind
+# (a hunt): every frame's scene is checked before the first is written.
+output_test(out_shotTurntableRefusedFrameLeavesNothing "cli;osmesa" "printf '{\"transform\":[{\"translate\":[9e17,0,0]},{\"scale\":[1,1,9e17]}]}' > s.json && ${expect} 3 'the transformed mesh reaches 1.8e+18' ${shot} --scene s.json ${cube} --size 32x24 --turntable 4 -o t.png && ${only} 's.json '")
 output_test(out_shotMissingFolder "cli;osmesa" "${expect} 1 'nope/x.png: cannot create: No such file or directory' ${shot} ${cube} --size 32x24 -o nope/x.png && ${only} ''")
 output_test(out_shotFolderIsAFile "cli;osmesa" "echo x > f && ${expect} 1 'f/x.png: cannot create: Not a directory' ${shot} ${cube} --size 32x24 -o f/x.png && ${only} 'f '")
 output_test(out_shotSymlinkWrittenThrough "cli;osmesa" "mkdir t && echo old > t/target.png && ln -s t/target.png link.png && ${shot} ${cube} --size 32x24 -o link.png && test -L link.png && test \"$(od -An -c -j1 -N3 t/target.png | tr -d ' ')\" = PNG && cd t && ${only} 'target.png '")
