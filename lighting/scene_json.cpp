@@ -255,6 +255,11 @@ Camera parse_camera(const Node& n) {
   within_reach("focal_point", c.focal_point);
   if (c.position && c.focal_point && *c.position == *c.focal_point)
     n.at("focal_point").fail("a focal point away from the camera position");
+  // VTK's camera keeps its focal point at least 1e-20 away, moving a nearer one along a
+  // direction it no longer makes unit: the image was the background alone (a hunt).
+  if (c.position && c.focal_point && glm::length(*c.focal_point - *c.position) < 1e-20)
+    n.at("focal_point").fail("a focal point at least 1e-20 from the camera position (VTK's camera "
+                             "would move a nearer one)");
   // On unit vectors (camera.hpp): the raw ones' cross product and lengths overflowed for a
   // view-up of 1e300 and underflowed for 1e-300, refusing both.
   if (c.position && c.focal_point && c.view_up &&

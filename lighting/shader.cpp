@@ -1,5 +1,7 @@
 #include "lighting/shader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -238,6 +240,15 @@ bool flat_lit_per_fragment(std::size_t triangles, int width, int height) {
   return 2.0 * double(triangles) > double(width) * double(height);
 }
 
+double normal_matrix_scale(const glm::dmat3& nm) {
+  double largest = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(nm[c][r]));
+  if (!(largest > 0) || !std::isfinite(largest)) return 1;
+  if (largest >= 0x1p-100 && largest <= 0x1p100) return 1;
+  return std::ldexp(1.0, -std::ilogb(largest));
+}
+
 std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
   std::vector<std::string> u;
   // (the declarations above are the source of truth; this mirrors them for the tests)
@@ -259,6 +270,8 @@ std::vector<std::string> plan_uniforms(const ShaderPlan& plan) {
   if (plan.shading == Shading::flat) {
     if (plan_uses_normal(plan) || plan_uses_position(plan)) u.push_back("meshlitFaceValues");
     if (plan_uses_normal(plan)) u.push_back("meshlitNormalMatrix");
+  } else if (plan.own_normal_matrix && plan_uses_normal(plan)) {
+    u.push_back("meshlitNormalMatrix");
     if (plan_uses_position(plan)) u.push_back("meshlitModelViewLinear");
   }
   return u;
@@ -357,8 +370,11 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
     r.push_back({false, "//VTK::Normal::Impl", normal});
     // Each vertex's eye normal made unit before it is interpolated, as the contract has it (and
     // so that the interpolator's n/w stays in float: at a scale of 1e-20, w is 5e-20 and n 1e20).
+    if (plan.own_normal_matrix)
+      r.push_back({true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\nuniform mat3 meshlitNormalMatrix;\n"});
     r.push_back({true, "//VTK::Normal::Impl",
-                 "//VTK::Normal::Impl\n"
+                 "//VTK::Normal::Impl\n" +
+                     std::string(plan.own_normal_matrix ? "  normalVCVSOutput = meshlitNormalMatrix * normalMC;\n" : "") +
                  "  {\n"
                  "    vec3 meshlitV = normalVCVSOutput;\n"
                  "    float meshlitM =\n"
@@ -383,7 +399,12 @@ std::vector<ShaderReplacement> shader_replacements(const ShaderPlan& plan) {
     out += "out vec4 meshlitColourBack;\n";
     in += "in vec4 meshlitColourBack;\n";
   }
-  r.push_back({true, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + out + alpha + decl});
+  r.push_back({true, "//VTK::Normal::Dec",
+               "//VTK::Normal::Dec\n" + out + alpha + decl +
+                   (plan.own_normal_matrix ? "uniform mat3 meshlitNormalMatrix;\n" : "")});
+  if (plan.own_normal_matrix)
+    r.push_back({true, "//VTK::Normal::Impl",
+                 "//VTK::Normal::Impl\n  normalVCVSOutput = meshlitNormalMatrix * normalMC;\n"});
   std::string vs =
       "//VTK::PositionVC::Impl\n  {\n    vec3 meshlitN = meshlitNormalize(normalVCVSOutput);\n";
   vs += "    meshlitColourFront = " + side_colour(plan, "Front", "vertexVCVSOutput.xyz", "meshlitN") + ";\n";

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
+
 #include "lighting/scene.hpp"
 
 namespace meshlit {
@@ -50,7 +52,18 @@ struct ShaderPlan {
   // triangle, instead of once per triangle in a geometry stage. The same colours to the bit;
   // which is faster depends on triangles against pixels (flat_lit_per_fragment).
   bool flat_per_fragment = false;
+  // Gouraud and Phong: the vertex shader's normal matrix meshlit's own (meshlitNormalMatrix,
+  // scaled by a power of two into float's range) instead of VTK's, which is the inverse
+  // transpose cast to float as it is: a model scaled by 1e-39 has entries of 1e39 there, inf in
+  // float, and the mesh was lit by its ambient term alone. Set by the view where the model
+  // needs it (normal_matrix_scale != 1), so that every other scene keeps VTK's bits.
+  bool own_normal_matrix = false;
 };
+
+// The power of two that brings a normal matrix's largest entry into [1, 2) where it is outside
+// [2^-100, 2^100] (float holds about 2^±126), else 1. The shaders normalize what it gives, so the
+// scale changes no direction, and a power of two changes no bit of one.
+double normal_matrix_scale(const glm::dmat3& normal_matrix);
 
 // Whether flat shading is faster lit per fragment than per triangle for a mesh of `triangles`
 // drawn triangles in a width x height image: where there are more triangles than half the

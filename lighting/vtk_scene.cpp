@@ -287,9 +287,11 @@ void SceneView::Impl::upload(vtkShaderProgram* p) {
     for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(linear[c][r]);  // column-major, as GL takes it
   p->SetUniformMatrix3x3("meshlitModelViewLinear", mv);
   // Flat shading's face normals come from a texture buffer, not through VTK's normal matrix.
+  // Scaled into float's range where it is not (normal_matrix_scale): the shaders normalize it.
   const glm::dmat3 nm = normal_matrix(view * model);
+  const double k = normal_matrix_scale(normal_matrix(model));
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(nm[c][r]);
+    for (int r = 0; r < 3; ++r) mv[3 * c + r] = f(nm[c][r] * k);
   p->SetUniformMatrix3x3("meshlitNormalMatrix", mv);
 }
 
@@ -656,7 +658,11 @@ void SceneView::set_scene(const Scene& s, const Material& front, const Material&
   const bool multisampled = rw && rw->GetMultiSamples() > 1;
   if (plan.shading == Shading::phong && specialize && !m.cpu && !multisampled)
     plan.fold_fallback = interpolated_normal_may_vanish(m.clearance(), glm::dmat3(m.model));
-  // The structure is the source the plan assembles: rebuild only when it differs.
+  // The model's normal matrix beyond float's range (a mesh flattened by a scale of 1e-39):
+  // meshlit's own, scaled, where VTK's would be inf. The camera turns, never scales, so the
+  // model decides; one bit of margin either way is in normal_matrix_scale's 2^±100.
+  if (plan.shading != Shading::flat && !m.cpu)
+    plan.own_normal_matrix = normal_matrix_scale(normal_matrix(m.model)) != 1;
   std::vector<ShaderReplacement> source = shader_replacements(plan);
   auto same = [](const std::vector<ShaderReplacement>& a, const std::vector<ShaderReplacement>& b) {
     if (a.size() != b.size()) return false;

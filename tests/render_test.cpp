@@ -1369,6 +1369,31 @@ TEST(PhongScale, interpolatedNormalAtATinyScale) {
   }
 }
 
+// A model that flattens the mesh past float's range (scale z by 1e-39, a hunt): the normal
+// matrix, the inverse transpose, is diag(1, 1, 1e39), inf in float, and Gouraud and flat shading
+// drew the quad by its ambient term alone (0.2 * 0.2 = 0.04 -> 10). By hand: the eye normal of
+// the file's (0.6, 0, 0.8) is (0.6, 0, 0.8e39), unit (0, 0, 1) to double's precision, and so is
+// the flat face's; lit from +z, n.l = 1 and the colour is 0.2 * 0.2 + 0.8 * 1 = 0.84 -> 214 in
+// every shading. (At scale 1 the same quad gives 173: PhongScale above.)
+TEST(NormalMatrixBeyondFloat, aFlattenedQuadIsLitInEveryShading) {
+  const std::string path = ::testing::TempDir() + "meshlit-leaning-quad-flattened.obj";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1 4//1\n", f);
+    std::fclose(f);
+  }
+  const LoadedMesh quad = read_mesh_file(path);
+  for (const char* shading : {"gouraud", "flat", "phong"}) {
+    SCOPED_TRACE(shading);
+    const Render r = render(
+        quad, with(std::string(R"("normals": {"vertex": "file"}, "camera": {}, "lights": [{"position": [0, 0, 1, 0]}],
+            "transform": [{"scale": [1, 1, 1e-39]}], "shading": ")") + shading + "\""));
+    const glm::ivec3 got = r.image.at(80, 60);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], 214, 1) << "channel " << k;
+  }
+}
+
 namespace {
 
 // White by the ambient term alone (no light), so that coverage is all a check counts.

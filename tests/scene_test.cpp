@@ -194,6 +194,11 @@ const BadScene kBadScenes[] = {
     {"elevationNull", R"({"camera": {"elevation": null}})", "camera.elevation", "a number"},
     {"cameraAtFocalPoint", R"({"camera": {"position": [1, 1, 1], "focal_point": [1, 1, 1]}})",
      "camera.focal_point", "away from"},
+    // VTK moves a focal point nearer than 1e-20 and the image was the background alone (a hunt);
+    // 1e-20 itself renders (ScaleImage's cameras are farther; this one is the edge).
+    {"cameraNearerThan1e20thOfItsFocalPoint",
+     R"({"camera": {"position": [0.3, 0.2, 1e-21], "focal_point": [0.3, 0.2, 0]}})",
+     "camera.focal_point", "at least 1e-20 from the camera position"},
     {"transformTwoKeys", R"({"transform": [{"rotate": [1, 0, 0, 1], "scale": [1, 1, 1]}]})",
      "transform[0]", "exactly one"},
     {"transformEmptyStep", R"({"transform": [{}]})", "transform[0]", "exactly one"},
@@ -603,9 +608,11 @@ const ViewUpCase kViewUpCases[] = {
     // A view 2e18 long along x, up y: sine 1.
     {"longView",
      R"("position": [1e18, 0, 0], "focal_point": [-1e18, 0, 0], "view_up": [0, 1, 0])", false},
-    // A view 1e-300 long, (1, 1, 0) direction, up (1, 1, 1e-12): sine about 1e-12/sqrt(2).
+    // A view 1.4e-20 long, the shortest VTK's camera keeps (a nearer focal point is refused
+    // now: BadScene cameraNearerThan1e20thOfItsFocalPoint; this case had been 1e-300 long),
+    // (1, 1, 0) direction, up (1, 1, 1e-12): sine about 1e-12/sqrt(2).
     {"tinyViewNearlyAlong",
-     R"("position": [0, 0, 0], "focal_point": [1e-300, 1e-300, 0], "view_up": [1, 1, 1e-12])",
+     R"("position": [0, 0, 0], "focal_point": [1e-20, 1e-20, 0], "view_up": [1, 1, 1e-12])",
      true},
 };
 
