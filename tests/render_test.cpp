@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -1177,6 +1178,17 @@ TEST(BeyondFloat, colourProductsAtTheCentreByHand) {
 
 // ---------------------------------------------------------------- Phong's fold fallback
 
+// The quad [-1, 1]^2 in z = 0, counter-clockwise from +z, with the one file normal `vn` at
+// every corner, written to an OBJ named `name` and read back as a user's file would be.
+LoadedMesh quad_with_normal(const char* name, const char* vn) {
+  const std::string path = ::testing::TempDir() + name + ".obj";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::fprintf(f, "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn %s\nf 1//1 2//1 3//1 4//1\n", vn);
+  std::fclose(f);
+  return read_mesh_file(path);
+}
+
 // Where the interpolated normal vanishes, Phong lights with the face normal, whose side follows
 // the face's winding: a mirroring transform keeps the outside the front (docs/scene-format.md,
 // two_sided). A quad in z = 0, counter-clockwise from +z, every file normal (0, 0, 0), a light
@@ -1184,14 +1196,7 @@ TEST(BeyondFloat, colourProductsAtTheCentreByHand) {
 // the colour is d_m = 0.8 -> 204; where it is -z, 0; a back face of a two-sided scene is lit
 // with the negated normal and back_material diffuse [0, 1, 0] -> (0, 255, 0).
 TEST(PhongFold, faceNormalFollowsTheWindingThroughAMirror) {
-  const std::string path = ::testing::TempDir() + "meshlit-fold-quad.obj";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 0\nf 1//1 2//1 3//1 4//1\n", f);
-    std::fclose(f);
-  }
-  const LoadedMesh quad = read_mesh_file(path);
+  const LoadedMesh quad = quad_with_normal("meshlit-fold-quad", "0 0 0");
   struct Case {
     const char* fields;
     glm::ivec3 want;
@@ -1350,14 +1355,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, ScaleImage, ::testing::ValuesIn(kScaleCases),
 // 173 at the centre, at scale 1 and at 1e-20 (where the eye normal is 1e20 long and the
 // interpolator's n/w, w about 5e-20, overflowed float); the face normal would give 214.
 TEST(PhongScale, interpolatedNormalAtATinyScale) {
-  const std::string path = ::testing::TempDir() + "meshlit-leaning-quad.obj";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1 4//1\n", f);
-    std::fclose(f);
-  }
-  const LoadedMesh quad = read_mesh_file(path);
+  const LoadedMesh quad = quad_with_normal("meshlit-leaning-quad", "0.6 0 0.8");
   for (const char* scale : {"1", "1e-20"}) {
     SCOPED_TRACE(scale);
     const std::string s = scale;
@@ -1376,14 +1374,7 @@ TEST(PhongScale, interpolatedNormalAtATinyScale) {
 // the flat face's; lit from +z, n.l = 1 and the colour is 0.2 * 0.2 + 0.8 * 1 = 0.84 -> 214 in
 // every shading. (At scale 1 the same quad gives 173: PhongScale above.)
 TEST(NormalMatrixBeyondFloat, aFlattenedQuadIsLitInEveryShading) {
-  const std::string path = ::testing::TempDir() + "meshlit-leaning-quad-flattened.obj";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1 4//1\n", f);
-    std::fclose(f);
-  }
-  const LoadedMesh quad = read_mesh_file(path);
+  const LoadedMesh quad = quad_with_normal("meshlit-leaning-quad-flattened", "0.6 0 0.8");
   for (const char* shading : {"gouraud", "flat", "phong"}) {
     SCOPED_TRACE(shading);
     const Render r = render(
