@@ -107,9 +107,9 @@ class Vtp {
                               std::to_string(o[i]) + ", below the one before");
           prev = o[i];
         }
-        values += need(*conn, std::uint64_t(prev), std::string(kCells[c]) + " connectivity");
+        u128 held = 0;
+        values += need(*conn, std::uint64_t(prev), std::string(kCells[c]) + " connectivity", &held);
         // VTK makes the cells from the offsets and drops the connectivity's rest without a word.
-        const u128 held = held_values(*conn);
         if (held != u128(prev))
           fail(off->at, std::string(kCells[c]) + ": the last offset is " + std::to_string(prev) +
                             " but the connectivity holds " + std::to_string(std::uint64_t(held)) +
@@ -133,10 +133,10 @@ class Vtp {
         if (a.section == "PointData" || a.section == "CellData")
           no_id_type(a, a.section + " " + attr(a, "Name"));
         if (a.section == "PointData")
-          values += need(a, pc.points, "PointData " + attr(a, "Name"), true);
+          values += need(a, pc.points, "PointData " + attr(a, "Name"));
         if (a.section == "CellData")
           values += need(a, pc.cells[0] + pc.cells[1] + pc.cells[2] + pc.cells[3],
-                         "CellData " + attr(a, "Name"), true);
+                         "CellData " + attr(a, "Name"));
       }
     }
     // Every other array (FieldData's, or one in a section VTK does not size by the piece):
@@ -153,7 +153,7 @@ class Vtp {
       if (tuples > std::uint64_t(std::numeric_limits<int>::max()))
         fail(a.at, what + ": NumberOfTuples " + it->second + " is more than the " +
                        std::to_string(std::numeric_limits<int>::max()) + " VTK's reader takes");
-      values += need(a, tuples, what, true);
+      values += need(a, tuples, what);
     }
     check_memory(path_, values, points, faces, elements_);
     // VTK 9.1 makes a multi-piece output's point and cell arrays from the first piece's and
@@ -679,18 +679,9 @@ class Vtp {
                         "(write Int64)");
   }
 
-  // The values an array's data holds: bytes over the word size (bits: 8 a byte; strings: a
-  // byte each at least), or its words in ASCII.
-  u128 held_values(const XmlArray& a) const {
-    const std::string type = attr(a, "type");
-    const Block b = block(a, 0);
-    return type == "Bit" ? 8 * b.length : b.ascii ? b.length : b.length / std::max(word_size(type), 1u);
-  }
-
-  // exact_strings: a String array must hold exactly `tuples` x components strings, not more
-  // (every caller asks it now; false only checks that there are enough).
+  // `held`, when given, gets the values the data holds (what `have` counts below).
   u128 need(const XmlArray& a, std::uint64_t tuples, const std::string& what,
-            bool exact_strings = false) const {
+            u128* held = nullptr) const {
     const std::string type = attr(a, "type");
     check_type(a, what);
     // Strings take at least their terminating byte each (in ASCII, a word: the character codes
@@ -703,6 +694,7 @@ class Vtp {
     const u128 values = u128(tuples) * nc;
     const Block b = block(a, 0);
     const u128 have = bits ? 8 * b.length : b.ascii ? b.length : b.length / ws;
+    if (held) *held = have;
     if (have < values)
       fail(a.at, what + ": " + std::to_string(std::uint64_t(values)) + " values are needed but the array holds " +
                      std::to_string(std::uint64_t(have)));
@@ -737,7 +729,7 @@ class Vtp {
         const Block all = block(a, b.length);
         ends = u128(std::count(all.data.begin(), all.data.end(), '\0'));
       }
-      if (ends < values || (exact_strings && ends > values))
+      if (ends != values)
         fail(a.at, what + ": " + std::to_string(std::uint64_t(values)) +
                        (values == 1 ? " string is" : " strings are") + " needed but the array has " +
                        std::to_string(std::uint64_t(ends)) + " (each ends with a 0 byte)");
