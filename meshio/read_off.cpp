@@ -79,10 +79,8 @@ void read_off(const std::string& bytes, MeshBuilder& b) {
     b.add_face(idx.data(), idx.size(), c.place(), has_normals ? fn.data() : nullptr);
   }
   // Lines after the declared faces are not read: said, as binary STL says its extra bytes.
-  std::size_t extra = 0;
   std::string from;
-  while (c.next_line())
-    if (!c.at_line_end() && extra++ == 0) from = c.place_str();
+  const std::size_t extra = c.count_content_lines_left(true, from);
   if (extra > 0)
     b.note(std::to_string(extra) + " line" + (extra == 1 ? "" : "s") + " after the " +
            std::to_string(nf) + (nf == 1 ? " declared face" : " declared faces") + " not read (from " +

@@ -392,10 +392,8 @@ void read_ply(const std::string& bytes, MeshBuilder& b, LoadedMesh& out) {
     add_pending_faces();
     add_strips();
     // Lines after the last element are not read: said, as binary STL says its extra bytes.
-    std::size_t extra = 0;
     std::string from;
-    while (c.next_line())
-      if (!c.at_line_end(false) && extra++ == 0) from = c.place_str();
+    const std::size_t extra = c.count_content_lines_left(false, from);
     if (extra > 0)
       b.note(std::to_string(extra) + " line" + (extra == 1 ? "" : "s") +
              " after the header's elements not read (from " + from + ")");

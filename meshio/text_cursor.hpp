@@ -61,6 +61,14 @@ class TextCursor {
     skip_space();
     return p_ == line_end_ || (hash_comments && *p_ == '#');
   }
+  // The lines with content left after this one (the parsers' note on what they did not read),
+  // the first one's place in `first`; moves to the end of the file.
+  std::size_t count_content_lines_left(bool hash_comments, std::string& first) {
+    std::size_t n = 0;
+    while (next_line())
+      if (!at_line_end(hash_comments) && n++ == 0) first = place_str();
+    return n;
+  }
   std::string_view word() {
     skip_space();
     const char* s = p_;
